@@ -237,24 +237,29 @@ static void run_on(hgl_api api, int major, int minor)
             if (stage == OVC_STAGE_VERTEX) /* x.vert.glsl pairs with x.frag.glsl */
                 snprintf(second, sizeof second, "%.*s.frag.glsl", (int)(strlen(entry) - 10),
                          entry);
-            GLuint program = 0;
-            overcast_status s = ovc_program_build(&env, entry, second[0] ? second : NULL,
-                                                  &program);
-            CHECK_EQ_INT(s, OVERCAST_OK);
-            if (s != OVERCAST_OK) {
-                printf("%s: %s\n", entry, msg.text);
-                continue;
+            /* Both variants of a program that reads the density (render.h). */
+            for (int v = 0; v < 2; v++) {
+                ovc_shader_env variant = env;
+                variant.defines = v ? OVC_WEATHER_MAPPED_DEFINE : NULL;
+                GLuint program = 0;
+                overcast_status s = ovc_program_build(&variant, entry,
+                                                       second[0] ? second : NULL, &program);
+                CHECK_EQ_INT(s, OVERCAST_OK);
+                if (s != OVERCAST_OK) {
+                    printf("%s%s: %s\n", entry, v ? " (mapped weather)" : "", msg.text);
+                    continue;
+                }
+                check_blocks(program, entry, &t);
+                check_samplers(program, entry, &t);
+                glDeleteProgram(program);
+                programs++;
             }
-            check_blocks(program, entry, &t);
-            check_samplers(program, entry, &t);
-            glDeleteProgram(program);
-            programs++;
         }
     printf("%s: %d programs, %d uniform blocks (%d members) at their C offsets and bindings, "
            "%d samplers on their units\n", api == HGL_GLES ? "GLES 3.1" : "GL 4.3", programs,
            t.blocks, t.members, t.samplers);
-    CHECK(programs >= 15);
-    CHECK(t.blocks >= 15); /* the 16 programs, nearly all with frame and layers blocks */
+    CHECK(programs >= 30); /* the 16 entry programs, each in both variants */
+    CHECK(t.blocks >= 30); /* nearly all with frame and layers blocks */
     CHECK_EQ_INT(glGetError(), GL_NO_ERROR);
     hgl_destroy(ctx);
 }

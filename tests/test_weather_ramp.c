@@ -8,6 +8,7 @@
  */
 #include "check.h"
 #include "model/weather_map.h"
+#include "render/render.h"
 #include "test_env.h"
 #include "test_gl.h"
 #include "test_sky.h"
@@ -44,14 +45,7 @@ static double fraction_at(probe *p, double lon)
     v.projection[14] = -2.0f;
     v.viewport[2] = v.viewport[3] = 16;
     v.time_s = (p->time_s += 1.0); /* a new view time: the weather map follows the camera */
-    ovc_frame f;
-    CHECK_EQ_INT(test_sky_frame(p->sky, &v, &f), OVERCAST_OK);
-    ovc_frame_block block;
-    ovc_frame_block_fill(&f, &block);
-    glBindBuffer(GL_UNIFORM_BUFFER, p->buffers[0]);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STATIC_DRAW);
-    test_bind_model(p->sky, p->buffers[0]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TEST_SSBO_OUT, p->buffers[1]);
+    CHECK_EQ_INT(test_probe_view(p->sky, &v, p->buffers[0], p->buffers[1]), OVERCAST_OK);
     CHECK_EQ_INT(p->sky->model.block.weather_mapped, 1);
     test_column_depths(p->program, p->buffers[1], 0, SIDE, SPACING_M, p->tau);
     int cloudy = 0;
@@ -102,6 +96,7 @@ int main(void)
     overcast_allocator a = ovc_allocator_resolve(NULL);
     overcast_message msg = {{0}};
     ovc_shader_env env = test_shader_env(&a, false, &msg);
+    env.defines = OVC_WEATHER_MAPPED_DEFINE; /* the probe reads the weather map's slots */
     CHECK_EQ_INT(ovc_program_build(&env, "tests/column_probe.comp.glsl", NULL, &p.program),
                  OVERCAST_OK);
     if (!p.sky || !p.program) {

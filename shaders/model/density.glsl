@@ -183,64 +183,37 @@ float calibration_at(int table, float c)
     return ga + t * (gb - ga);
 }
 
-float mapped_density(vec3 o, bool detailed, out int layer, out float sigma_t,
-                     out float fraction)
+// Weather slot layer i's density at o (0 where it has none), with its extinction s and height
+// fraction f; the point's weather map coordinates uv0, uv1 (wmap_uv) and altitude given.
+float mapped_layer(int i, vec3 o, vec2 foot, float altitude, vec2 uv0, vec2 uv1, bool detailed,
+                   out float s, out float f)
 {
-    layer = -1;
-    sigma_t = 0.0;
-    fraction = 0.0;
-    vec2 foot;
-    float altitude = cloud_altitude(o, foot);
-    vec3 q = ovc_frame.camera_anchor_m + o;
-    bool located = false;
-    vec2 uv0 = vec2(0.0), uv1 = vec2(0.0);
-    float best = 0.0, density = 0.0;
-    for (int i = 0; i < ovc_layer_count; i++) {
-        if (altitude < ovc_layer[i].base_m || altitude > ovc_layer[i].top_m)
-            continue;
-        if (!located) {
-            if (ovc_wgen[0].weight > 0.0)
-                uv0 = wmap_uv(0, q);
-            if (ovc_wgen[1].weight > 0.0)
-                uv1 = wmap_uv(1, q);
-            located = true;
-        }
-        float row_hi;
-        vec4 a = wmap_slot(ovc_layer[i].map_layer, uv0, uv1, row_hi); // the layer's slot
-        float c = a.x;
-        if (c <= 0.0)
-            continue;
-        float f = (altitude - a.y) / max(a.z - a.y, 10.0);
-        if (f < 0.0 || f > 1.0)
-            continue;
-        int row = clamp(int(row_hi + 0.5), 0, OVC_PROFILE_ROWS - 1);
-        float theta = 1.0 - mix(calibration_at(0, c), calibration_at(1, c),
-                                clamp(row_hi - 6.0, 0.0, 1.0));
-        vec2 ut = layer_field(i, foot);
-        float top;
-        float kappa = coverage_kappa(ut.r, c, theta, ovc_layer[i].edge,
-                                     ovc_row_dome[row >> 2][row & 3], top);
-        if (kappa <= 0.0 || f > top)
-            continue;
-        float rowf = mix(a.w, row_hi, ut.g);
-        float profile = textureLod(ovc_profile, vec2(f / top, (rowf + 0.5) /
-                                                     float(OVC_PROFILE_ROWS)), 0.0).r;
-        if (profile <= 0.0)
-            continue;
-        float s;
-        float d = shaped_density(i, o, f, kappa, profile, ovc_row_extinction[row >> 2][row & 3],
-                                 detailed, s);
-        if (d <= 0.0)
-            continue;
-        sigma_t += s;
-        if (s > best) {
-            best = s;
-            layer = i;
-            density = d;
-            fraction = f;
-        }
-    }
-    return density;
+    s = 0.0;
+    f = 0.0;
+    float row_hi;
+    vec4 a = wmap_slot(ovc_layer[i].map_layer, uv0, uv1, row_hi); // the layer's slot
+    float c = a.x;
+    if (c <= 0.0)
+        return 0.0;
+    f = (altitude - a.y) / max(a.z - a.y, 10.0);
+    if (f < 0.0 || f > 1.0)
+        return 0.0;
+    int row = clamp(int(row_hi + 0.5), 0, OVC_PROFILE_ROWS - 1);
+    float theta = 1.0 - mix(calibration_at(0, c), calibration_at(1, c),
+                            clamp(row_hi - 6.0, 0.0, 1.0));
+    vec2 ut = layer_field(i, foot);
+    float top;
+    float kappa = coverage_kappa(ut.r, c, theta, ovc_layer[i].edge,
+                                 ovc_row_dome[row >> 2][row & 3], top);
+    if (kappa <= 0.0 || f > top)
+        return 0.0;
+    float rowf = mix(a.w, row_hi, ut.g);
+    float profile = textureLod(ovc_profile, vec2(f / top, (rowf + 0.5) /
+                                                 float(OVC_PROFILE_ROWS)), 0.0).r;
+    if (profile <= 0.0)
+        return 0.0;
+    return shaped_density(i, o, f, kappa, profile, ovc_row_extinction[row >> 2][row & 3],
+                          detailed, s);
 }
 
 // Density (0..1) of the cloud field at camera-relative offset o; `layer` receives the layer
@@ -252,14 +225,43 @@ float mapped_density(vec3 o, bool detailed, out int layer, out float sigma_t,
 float cloud_density_full(vec3 o, bool uniform_layers, bool detailed, out int layer,
                          out float sigma_t, out float fraction)
 {
-    if (ovc_weather_mapped != 0)
-        return mapped_density(o, detailed, layer, sigma_t, fraction);
     layer = -1;
     sigma_t = 0.0;
     fraction = 0.0;
     vec2 foot;
     float altitude = cloud_altitude(o, foot);
+    // The program's variant (render.h's OVC_WEATHER_MAPPED_DEFINE) decides which kind of
+    // weather this loop reads, so the other kind's code is compiled out. One loop for both:
+    // llvmpipe counts every loop iteration of an invocation toward its limit, so a second
+    // loop would shorten the reference tracer's longest walks.
+    const bool mapped = OVC_WEATHER_MAPPED != 0;
+    bool located = false;
+    vec2 uv0 = vec2(0.0), uv1 = vec2(0.0);
+    float best = 0.0, density = 0.0;
     for (int i = 0; i < ovc_layer_count; i++) {
+        if (mapped) { // the slots that overlap here add; the densest names the point
+            if (altitude < ovc_layer[i].base_m || altitude > ovc_layer[i].top_m)
+                continue;
+            if (!located) {
+                if (ovc_wgen[0].weight > 0.0)
+                    uv0 = wmap_uv(0, ovc_frame.camera_anchor_m + o);
+                if (ovc_wgen[1].weight > 0.0)
+                    uv1 = wmap_uv(1, ovc_frame.camera_anchor_m + o);
+                located = true;
+            }
+            float s, f;
+            float d = mapped_layer(i, o, foot, altitude, uv0, uv1, detailed, s, f);
+            if (d <= 0.0)
+                continue;
+            sigma_t += s;
+            if (s > best) {
+                best = s;
+                layer = i;
+                density = d;
+                fraction = f;
+            }
+            continue;
+        }
         float f = layer_fraction(i, altitude);
         if (f < 0.0)
             continue;
@@ -281,7 +283,7 @@ float cloud_density_full(vec3 o, bool uniform_layers, bool detailed, out int lay
         return shaped_density(i, o, f, kappa, profile, ovc_layer[i].extinction, detailed,
                               sigma_t);
     }
-    return 0.0;
+    return density;
 }
 
 float cloud_density_at(vec3 o, bool uniform_layers, bool detailed, out int layer,

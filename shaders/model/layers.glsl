@@ -21,6 +21,13 @@
 //   layers        layer0 + slot: (coverage, base m, top m, row_lo); layer0 + 4: the slots'
 //                 row_hi; drawn with `weight` (two generations blend during a transition)
 // Units: metres, 1/m, dimensionless fractions.
+// A program that reads the density is built in two variants (module/src/render/render.h):
+// OVC_WEATHER_MAPPED 1 reads the slots, 0 (the default) the global layers; the C side uses
+// the variant whose value equals ovc_weather_mapped.
+
+#ifndef OVC_WEATHER_MAPPED
+#define OVC_WEATHER_MAPPED 0
+#endif
 
 struct OvcLayer {
     float base_m;            // base height above the anchor sphere, m

@@ -46,6 +46,9 @@ int shell_segments(vec3 d, vec3 up, float h, float t_end, out vec2 seg[OVC_MAX_S
             layer_of[j] = i;
         }
     }
+#if OVC_WEATHER_MAPPED
+    // Weather map slots may overlap in height: overlapping pieces merge into one, named by the
+    // thinner slot's layer. (Plain layers are disjoint; their variant has no such loop.)
     int merged = 0;
     for (int s = 0; s < OVC_MAX_SEGMENTS; s++) {
         if (s >= count)
@@ -62,4 +65,7 @@ int shell_segments(vec3 d, vec3 up, float h, float t_end, out vec2 seg[OVC_MAX_S
         }
     }
     return merged;
+#else
+    return count;
+#endif
 }

@@ -37,20 +37,22 @@ overcast_status overcast_truth_render(overcast_sky *sky, const overcast_view *vi
         return ovc_fail(&sky->core, OVERCAST_OUT_OF_MEMORY, "overcast_truth_render: no memory "
                         "for %dx%d", w, h);
     }
-    ovc_shader_env env = ovc_sky_shader_env(sky, &ovc_truth_shaders);
-    GLuint program = 0;
-    s = ovc_program_build(&env, "truth/reference.comp.glsl", NULL, &program);
     ovc_gl_scope scope = {0};
     ovc_sky_scene_scope(sky, &scope);
     scope.storage_buffers = 1u << OVC_TRUTH_SSBO_ACCUM | 1u << OVC_TRUTH_SSBO_MOMENTS;
     ovc_gl_guard guard;
     ovc_gl_guard_begin(&guard, &scope, sky->gl_policy, sky->gles);
+    ovc_sky_model(sky, &f);
+    /* The variant of the density the model now draws with (render.h). */
+    ovc_shader_env env = ovc_sky_shader_env(sky, &ovc_truth_shaders);
+    env.defines = sky->model.block.weather_mapped ? OVC_WEATHER_MAPPED_DEFINE : NULL;
+    GLuint program = 0;
+    s = ovc_program_build(&env, "truth/reference.comp.glsl", NULL, &program);
     if (s == OVERCAST_OK) {
         /* The scene as a still frame of this view sees it (the tracer jitters itself). */
         const ovc_jitter still = {{0.5f, 0.5f}, 0, 1, {0.0f, 0.0f}};
         double sun[2];
         ovc_sky_sun_at(sky, f.latitude_deg, f.longitude_deg, sun);
-        ovc_sky_model(sky, &f);
         ovc_sky_scene(sky, &f, view, w, h, &still, sun);
         GLuint ssbo[2];
         glGenBuffers(2, ssbo);

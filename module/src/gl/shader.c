@@ -323,8 +323,9 @@ static overcast_status assemble(const ovc_shader_env *env, const char *entry, ov
     a->env = env;
     a->out.allocator = env->allocator;
     a->lines.allocator = env->allocator;
-    const char *pre[2] = {prelude(env->gles), stage_define[stage]};
-    for (int k = 0; k < 2; k++) {
+    const char *pre[3] = {prelude(env->gles), stage_define[stage],
+                          env->defines ? env->defines : ""};
+    for (int k = 0; k < 3; k++) {
         text_append(&a->out, pre[k], strlen(pre[k]));
         for (const char *c = pre[k]; *c; c++) {
             ovc_line_origin origin = {OVC_PRELUDE_PIECE, 0};

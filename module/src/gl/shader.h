@@ -51,6 +51,8 @@ typedef struct ovc_shader_env {
     const ovc_shader_table *extra; /* searched after override_dir, then its `next` tables,
                                       then the library's; may be NULL */
     ovc_gl_policy policy;       /* how GL work done with this env treats the host's state */
+    const char *defines;        /* lines added to the prelude (a variant's "#define X 1\n");
+                                   may be NULL */
 } ovc_shader_env;
 
 /* The stage an entry file is for, from its name ("x.comp.glsl", "x.vert.glsl",

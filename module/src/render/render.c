@@ -149,10 +149,18 @@ overcast_status ovc_render_create(ovc_render *r, const ovc_shader_env *env,
     memset(r, 0, sizeof *r);
     r->quality = quality;
     ovc_lighting_resolve(quality, NULL, &r->lighting, NULL);
-    overcast_status s = ovc_program_build(env, "render/clouds.comp.glsl", NULL,
-                                          &r->clouds_program);
-    if (s != OVERCAST_OK)
+    overcast_status s = OVERCAST_OK;
+    for (int v = 0; v < 2 && s == OVERCAST_OK; v++) {
+        ovc_shader_env variant = *env;
+        variant.defines = v ? OVC_WEATHER_MAPPED_DEFINE : NULL;
+        s = ovc_program_build(&variant, "render/clouds.comp.glsl", NULL, &r->clouds_program[v]);
+    }
+    if (s != OVERCAST_OK) {
+        if (r->clouds_program[0])
+            glDeleteProgram(r->clouds_program[0]);
+        r->clouds_program[0] = 0;
         return s; /* the loader has put the reason in env->msg and the log */
+    }
     /* glBufferData without a bound buffer is an error: the generic binding it changes is
      * the caller's guard's. */
     glGenBuffers(1, &r->ubo);
@@ -167,8 +175,9 @@ overcast_status ovc_render_create(ovc_render *r, const ovc_shader_env *env,
 
 void ovc_render_destroy(ovc_render *r)
 {
-    if (r->clouds_program)
-        glDeleteProgram(r->clouds_program);
+    for (int v = 0; v < 2; v++)
+        if (r->clouds_program[v])
+            glDeleteProgram(r->clouds_program[v]);
     if (r->ubo)
         glDeleteBuffers(1, &r->ubo);
     if (r->depth_sampler)
@@ -282,6 +291,7 @@ void ovc_render_block_fill(const ovc_render *r, const ovc_frame *f,
 void ovc_render_prepare(ovc_render *r, const ovc_frame *f, const ovc_render_inputs *in)
 {
     ovc_render_block_fill(r, f, in, &r->block);
+    r->mapped = in->weather_mapped ? 1 : 0;
     glBindBufferBase(GL_UNIFORM_BUFFER, OVC_UBO_RENDER, r->ubo);
     glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof r->block, &r->block);
 }
@@ -291,7 +301,7 @@ void ovc_render_clouds(const ovc_render *r, GLuint depth_texture, GLuint radianc
 {
     ovc_gl_bind_unit(OVC_UNIT_HOST_DEPTH, 0, depth_texture);
     glBindSampler(OVC_UNIT_HOST_DEPTH, r->depth_sampler);
-    glUseProgram(r->clouds_program);
+    glUseProgram(r->clouds_program[r->mapped]);
     glBindImageTexture(OVC_IMAGE_CLOUD_RADIANCE, radiance_ring, 0, GL_FALSE, layer,
                        GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(OVC_IMAGE_CLOUD_DISTANCE, distance_ring, 0, GL_FALSE, layer,

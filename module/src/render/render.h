@@ -44,11 +44,19 @@ _Static_assert(offsetof(ovc_render_block, taa_rooks) == 128, "std140 OvcRender")
 _Static_assert(offsetof(ovc_render_block, taa_noise_phase) == 144, "std140 OvcRender");
 _Static_assert(sizeof(ovc_render_block) == 160, "std140 OvcRender");
 
+/* The prelude line of the mapped-weather variant of a program that reads the cloud density
+ * (model/density.glsl): the layers are the weather map's slots. Such a program is built in
+ * both variants and the layers block's weather_mapped picks one, so the global layers' march
+ * carries none of the weather map's code (on llvmpipe an untaken branch's loads still cost,
+ * and the mapped path doubled the plain march's time; on a GPU its registers would). */
+#define OVC_WEATHER_MAPPED_DEFINE "#define OVC_WEATHER_MAPPED 1\n"
+
 /* The cloud pass: its program, its block and its settings. */
 typedef struct ovc_render {
     overcast_quality quality;       /* resolved: never DEFAULT */
     overcast_lighting lighting;     /* resolved: every default filled in */
-    GLuint clouds_program;
+    GLuint clouds_program[2];       /* [0] global layers, [1] mapped weather */
+    int mapped;                     /* the variant the prepared frame uses */
     GLuint ubo;                     /* the OvcRender block */
     GLuint depth_sampler;           /* nearest, no comparison: reads a host depth as it is */
     ovc_render_block block;         /* what the block holds now */
@@ -60,6 +68,7 @@ typedef struct ovc_render_inputs {
     double sun_elevation_deg;       /* at the camera */
     double top_m;                   /* the highest layer top (horizon distance), metres */
     int layer_count;                /* 0: no layers, nothing to march */
+    int weather_mapped;             /* 1: the layers are weather map slots */
     int width, height;              /* the cloud target */
     const overcast_view *view;      /* depth kind and constants */
     ovc_jitter jitter;

@@ -77,6 +77,7 @@ void ovc_sky_scene(overcast_sky *sky, const ovc_frame *f, const overcast_view *v
     for (int i = 0; i < sky->model.block.count; i++)
         in.top_m = fmax(in.top_m, sky->model.block.layer[i].top_m);
     in.layer_count = sky->model.block.count;
+    in.weather_mapped = sky->model.block.weather_mapped;
     in.width = width;
     in.height = height;
     in.view = view;
@@ -262,7 +263,7 @@ overcast_status overcast_debug_image(overcast_sky *sky, const overcast_view *vie
     ovc_sky_model(sky, &f);
     ovc_sky_scene(sky, &f, view, width, height, &still, sun);
     if (kind == OVERCAST_DEBUG_DENSITY)
-        s = ovc_debug_slice(&sky->core, sky->slice_program, &f, &sky->model.block, width, height,
+        s = ovc_debug_slice(&sky->core, sky->slice_program[sky->model.block.weather_mapped ? 1 : 0], &f, &sky->model.block, width, height,
                             allocator, out);
     else if (kind == OVERCAST_DEBUG_WEATHER)
         s = ovc_wmap_active(&sky->model.wmap)

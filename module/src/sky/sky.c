@@ -15,7 +15,7 @@
 ovc_shader_env ovc_sky_shader_env(overcast_sky *sky, const ovc_shader_table *extra)
 {
     ovc_shader_env env = {&sky->core.allocator, sky->shader_dir, sky->gles, sky->core.log,
-                          sky->core.log_user, &sky->core.last_error, extra, sky->gl_policy};
+                          sky->core.log_user, &sky->core.last_error, extra, sky->gl_policy, NULL};
     return env;
 }
 
@@ -106,7 +106,12 @@ static overcast_status build(overcast_sky *sky)
     if (s == OVERCAST_OK)
         s = ovc_composite_create(&sky->composite, &env);
     if (s == OVERCAST_OK)
-        s = ovc_program_build(&env, "debug/slice.comp.glsl", NULL, &sky->slice_program);
+        for (int v = 0; v < 2 && s == OVERCAST_OK; v++) {
+            ovc_shader_env variant = env;
+            variant.defines = v ? OVC_WEATHER_MAPPED_DEFINE : NULL;
+            s = ovc_program_build(&variant, "debug/slice.comp.glsl", NULL,
+                                  &sky->slice_program[v]);
+        }
     if (s == OVERCAST_OK) {
         glGenBuffers(1, &sky->frame_ubo);
         glBindBuffer(GL_UNIFORM_BUFFER, sky->frame_ubo);
@@ -196,8 +201,9 @@ void overcast_destroy(overcast_sky *sky)
     ovc_render_destroy(&sky->render);
     ovc_model_destroy(&sky->model);
     ovc_weather_destroy(&sky->weather);
-    if (sky->slice_program)
-        glDeleteProgram(sky->slice_program);
+    for (int v = 0; v < 2; v++)
+        if (sky->slice_program[v])
+            glDeleteProgram(sky->slice_program[v]);
     if (sky->frame_ubo)
         glDeleteBuffers(1, &sky->frame_ubo);
     ovc_free(&allocator, sky->shader_dir);

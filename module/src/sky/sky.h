@@ -53,7 +53,7 @@ struct overcast_sky {
     ovc_render render;
     ovc_temporal temporal;
     ovc_composite composite;
-    GLuint slice_program;           /* debug/slice.comp.glsl */
+    GLuint slice_program[2];        /* debug/slice.comp.glsl: global layers, mapped weather */
 
     bool rendered;                  /* the cloud textures hold a frame */
 };
