@@ -14,6 +14,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "check.h"
+#include "test_eccodes.h"
 #include "test_hooks.h"
 #include "test_paths.h"
 #include "weather/grib.h"
@@ -83,30 +84,6 @@ static bool write_bytes(const char *path, const void *bytes, size_t size)
 }
 
 /* ---- ecCodes, directly ----------------------------------------------------------------- */
-
-static bool key_is(codes_handle *h, const char *key, const char *want)
-{
-    char v[128];
-    size_t len = sizeof v;
-    return codes_get_string(h, key, v, &len) == 0 && strcmp(v, want) == 0;
-}
-
-/* A fresh handle on the first message of `path` with this shortName and typeOfLevel. */
-static codes_handle *eccodes_message(const char *path, const char *short_name, const char *level)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    int err = 0;
-    codes_handle *h;
-    while ((h = codes_handle_new_from_file(NULL, fp, PRODUCT_GRIB, &err)) != NULL) {
-        if (key_is(h, "shortName", short_name) && key_is(h, "typeOfLevel", level))
-            break;
-        codes_handle_delete(h);
-    }
-    fclose(fp);
-    return h;
-}
 
 /* The coded bytes of a handle, appended to a growing buffer. */
 static void append_message(codes_handle *h, unsigned char **buf, size_t *size)
@@ -375,7 +352,7 @@ static void test_gfs_fields_and_geometry(void)
     CHECK(g->lat_deg == NULL && g->lon_deg == NULL);
 
     /* The bitmap: as many NAN as ecCodes counts missing points. */
-    codes_handle *h = eccodes_message(path, "pres", "lowCloudBottom");
+    codes_handle *h = test_codes_message(path, "pres", "lowCloudBottom");
     const ovc_grib_field *low = field(&f, OVC_GRIB_PRESSURE, OVC_GRIB_LOW_BOTTOM);
     long missing = -1;
     CHECK(h && codes_get_long(h, "numberOfMissing", &missing) == 0);
@@ -400,8 +377,8 @@ static void test_gfs_points_match_eccodes(void)
     CHECK_EQ_INT(ovc_grib_read(path, NULL, &f, &msg), OVERCAST_OK);
     const ovc_grib_field *tcc = field(&f, OVC_GRIB_COVER, OVC_GRIB_TOTAL);
     const ovc_grib_field *pres = field(&f, OVC_GRIB_PRESSURE, OVC_GRIB_LOW_BOTTOM);
-    codes_handle *htcc = eccodes_message(path, "tcc", "atmosphereSingleLayer");
-    codes_handle *hpres = eccodes_message(path, "pres", "lowCloudBottom");
+    codes_handle *htcc = test_codes_message(path, "tcc", "atmosphereSingleLayer");
+    codes_handle *hpres = test_codes_message(path, "pres", "lowCloudBottom");
     CHECK(tcc && pres && htcc && hpres);
     if (!tcc || !pres || !htcc || !hpres) {
         if (htcc)
@@ -482,7 +459,7 @@ static void test_tigge_points_match_eccodes(void)
     CHECK(tcc != NULL);
     CHECK(field(&f, OVC_GRIB_CAPE, OVC_GRIB_TOTAL) != NULL);
     CHECK_EQ_INT(result_problems(&f), 0);
-    codes_handle *h = eccodes_message(path, "tcc", "entireAtmosphere");
+    codes_handle *h = test_codes_message(path, "tcc", "entireAtmosphere");
     CHECK(h != NULL);
     if (!tcc || !h) {
         if (h)
@@ -543,7 +520,7 @@ static void test_tigge_points_match_eccodes(void)
 static bool make_cover_message(const char *src, const char *short_name, const char *level,
                                const char *out, long *count)
 {
-    codes_handle *h = eccodes_message(src, short_name, level);
+    codes_handle *h = test_codes_message(src, short_name, level);
     if (!h)
         return false;
     size_t n = 0;
@@ -684,7 +661,7 @@ static void test_grib1_cover(void)
     if (!example("regular_latlon_surface.grib1", src, sizeof src))
         return;
     for (int variant = 0; variant < 2; variant++) {
-        codes_handle *h = eccodes_message(src, "2t", "surface");
+        codes_handle *h = test_codes_message(src, "2t", "surface");
         CHECK(h != NULL);
         if (!h)
             return;
@@ -752,7 +729,7 @@ static unsigned char *gfs_cover_with(double value, size_t *size)
     *size = 0;
     if (!example("gfs.t12z.pgrbf120.2p5deg.grib2", path, sizeof path))
         return NULL;
-    codes_handle *h = eccodes_message(path, "tcc", "lowCloudLayer");
+    codes_handle *h = test_codes_message(path, "tcc", "lowCloudLayer");
     if (!h)
         return NULL;
     size_t n = 0;
@@ -805,7 +782,7 @@ static void test_out_of_range_values_fail_the_file(void)
     char path[300];
     if (!example("gfs.t12z.pgrbf120.2p5deg.grib2", path, sizeof path))
         return;
-    codes_handle *h = eccodes_message(path, "pres", "lowCloudBottom");
+    codes_handle *h = test_codes_message(path, "pres", "lowCloudBottom");
     unsigned char *bytes = gfs_cover_with(50.0, &size);
     if (h) {
         size_t n = 0;
@@ -896,12 +873,12 @@ static void test_multi_field_message(void)
         return;
     unsigned char *tcc = NULL, *pres = NULL;
     size_t ntcc = 0, npres = 0;
-    codes_handle *h = eccodes_message(gfs, "tcc", "lowCloudLayer");
+    codes_handle *h = test_codes_message(gfs, "tcc", "lowCloudLayer");
     if (h) {
         append_message(h, &tcc, &ntcc);
         codes_handle_delete(h);
     }
-    h = eccodes_message(gfs, "pres", "lowCloudBottom");
+    h = test_codes_message(gfs, "pres", "lowCloudBottom");
     if (h) {
         append_message(h, &pres, &npres);
         codes_handle_delete(h);
@@ -991,18 +968,7 @@ static unsigned char *message_bytes(const char *path, const char *short_name, co
                                     bool recode, const char *packing, size_t *size)
 {
     *size = 0;
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    int err = 0;
-    codes_handle *h;
-    while ((h = codes_handle_new_from_file(NULL, fp, PRODUCT_GRIB, &err)) != NULL) {
-        if ((!short_name || key_is(h, "shortName", short_name)) &&
-            (!level || key_is(h, "typeOfLevel", level)))
-            break;
-        codes_handle_delete(h);
-    }
-    fclose(fp);
+    codes_handle *h = test_codes_message(path, short_name, level);
     if (!h)
         return NULL;
     if (recode) {
@@ -1414,13 +1380,13 @@ static unsigned char *cloud_messages(size_t *size)
     unsigned char *bytes = NULL;
     const char *want[2][2] = {{"tcc", "lowCloudLayer"}, {"pres", "lowCloudBottom"}};
     for (int i = 0; i < 2; i++) {
-        codes_handle *h = eccodes_message(gfs, want[i][0], want[i][1]);
+        codes_handle *h = test_codes_message(gfs, want[i][0], want[i][1]);
         if (h) {
             append_message(h, &bytes, size);
             codes_handle_delete(h);
         }
     }
-    codes_handle *h = eccodes_message(g1, "2t", "surface");
+    codes_handle *h = test_codes_message(g1, "2t", "surface");
     if (h) {
         size_t n = 0;
         codes_get_size(h, "values", &n);

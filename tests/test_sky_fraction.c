@@ -45,14 +45,7 @@ static void prepare(probe *p, overcast_layer l)
     v.projection[14] = -2.0f;
     v.viewport[2] = v.viewport[3] = 16;
     CHECK_EQ_INT(overcast_set_layers(p->sky, &l, 1), OVERCAST_OK);
-    ovc_frame f;
-    CHECK_EQ_INT(test_sky_frame(p->sky, &v, &f), OVERCAST_OK);
-    ovc_frame_block block;
-    ovc_frame_block_fill(&f, &block);
-    glBindBuffer(GL_UNIFORM_BUFFER, p->buffers[0]);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STATIC_DRAW);
-    test_bind_model(p->sky, p->buffers[0]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TEST_SSBO_OUT, p->buffers[1]);
+    CHECK_EQ_INT(test_probe_view(p->sky, &v, p->buffers[0], p->buffers[1]), OVERCAST_OK);
 }
 
 /* The fraction of columns with optical depth above 0.1 for one layer; min_tau gets the

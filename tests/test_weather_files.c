@@ -13,6 +13,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "check.h"
+#include "test_eccodes.h"
 #include "test_gl.h"
 #include "test_hooks.h"
 #include "test_paths.h"
@@ -61,43 +62,33 @@ static double icao_height(double p)
 static bool eccodes_nearest(const char *path, const char *name, const char *level, double lat,
                             double lon, double *value, double *glat, double *glon)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
+    codes_handle *h = test_codes_message(path, name, level);
+    if (!h)
         return false;
     int err = 0;
-    codes_handle *h;
     bool found = false;
-    while (!found && (h = codes_handle_new_from_file(NULL, f, PRODUCT_GRIB, &err)) != NULL) {
-        char sn[64] = "", tl[64] = "";
-        size_t l1 = sizeof sn, l2 = sizeof tl;
-        codes_get_string(h, "shortName", sn, &l1);
-        codes_get_string(h, "typeOfLevel", tl, &l2);
-        if (strcmp(sn, name) == 0 && strcmp(tl, level) == 0) {
-            codes_nearest *n = codes_grib_nearest_new(h, &err);
-            double lats[4], lons[4], values[4], dist[4];
-            int idx[4];
-            size_t len = 4;
-            if (n && codes_grib_nearest_find(n, h, lat, lon, CODES_NEAREST_SAME_GRID, lats, lons,
-                                             values, dist, idx, &len) == 0) {
-                size_t best = 0;
-                for (size_t k = 1; k < len; k++)
-                    if (dist[k] < dist[best])
-                        best = k;
-                *value = values[best];
-                *glat = lats[best];
-                *glon = lons[best];
-                double missing = 9999;
-                codes_get_double(h, "missingValue", &missing);
-                if (values[best] == missing)
-                    *value = NAN;
-                found = true;
-            }
-            if (n)
-                codes_grib_nearest_delete(n);
-        }
-        codes_handle_delete(h);
+    codes_nearest *n = codes_grib_nearest_new(h, &err);
+    double lats[4], lons[4], values[4], dist[4];
+    int idx[4];
+    size_t len = 4;
+    if (n && codes_grib_nearest_find(n, h, lat, lon, CODES_NEAREST_SAME_GRID, lats, lons, values,
+                                     dist, idx, &len) == 0) {
+        size_t best = 0;
+        for (size_t k = 1; k < len; k++)
+            if (dist[k] < dist[best])
+                best = k;
+        *value = values[best];
+        *glat = lats[best];
+        *glon = lons[best];
+        double missing = 9999;
+        codes_get_double(h, "missingValue", &missing);
+        if (values[best] == missing)
+            *value = NAN;
+        found = true;
     }
-    fclose(f);
+    if (n)
+        codes_grib_nearest_delete(n);
+    codes_handle_delete(h);
     return found;
 }
 

@@ -8,6 +8,8 @@
  * message (two GFS fields in one).
  * Usage: seed_grib OUT_DIR EXAMPLES_DIR SAMPLES_DIR
  */
+#include "test_eccodes.h" /* tests/support */
+
 #include <eccodes.h>
 
 #include <stdbool.h>
@@ -32,30 +34,6 @@ static void write_message(const char *dir, const char *name, codes_handle *h)
         written++;
     fclose(fp);
     printf("seed_grib: %-34s %7zu bytes\n", name, len);
-}
-
-static bool is(codes_handle *h, const char *key, const char *want)
-{
-    char v[128];
-    size_t len = sizeof v;
-    return codes_get_string(h, key, v, &len) == 0 && strcmp(v, want) == 0;
-}
-
-static codes_handle *open_message(const char *path, const char *short_name, const char *level)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    int err = 0;
-    codes_handle *h;
-    while ((h = codes_handle_new_from_file(NULL, fp, PRODUCT_GRIB, &err)) != NULL) {
-        if ((!short_name || is(h, "shortName", short_name)) &&
-            (!level || is(h, "typeOfLevel", level)))
-            break;
-        codes_handle_delete(h);
-    }
-    fclose(fp);
-    return h;
 }
 
 /* Values 0..full in a pattern, so every bit width and group appears. */
@@ -115,12 +93,12 @@ static void multi_field(const char *dir, const char *gfs)
 {
     static unsigned char one[65536], two[65536], m[131072];
     size_t n1 = 0, n2 = 0, n = 0;
-    codes_handle *h = open_message(gfs, "tcc", "lowCloudLayer");
+    codes_handle *h = test_codes_message(gfs, "tcc", "lowCloudLayer");
     if (h) {
         append_handle(h, one, &n1, sizeof one);
         codes_handle_delete(h);
     }
-    h = open_message(gfs, "pres", "lowCloudBottom");
+    h = test_codes_message(gfs, "pres", "lowCloudBottom");
     if (h) {
         append_handle(h, two, &n2, sizeof two);
         codes_handle_delete(h);
@@ -157,7 +135,7 @@ static void multi_field(const char *dir, const char *gfs)
 static void derived(const char *dir, const char *name, const char *path, const char *short_name,
                     const char *level, const char *packing)
 {
-    codes_handle *h = open_message(path, short_name, level);
+    codes_handle *h = test_codes_message(path, short_name, level);
     if (!h) {
         printf("seed_grib: %s: no message %s/%s in %s\n", name, short_name ? short_name : "*",
                level ? level : "*", path);

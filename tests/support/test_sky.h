@@ -6,6 +6,7 @@
 #ifndef OVERCAST_TEST_SKY_H
 #define OVERCAST_TEST_SKY_H
 
+#include "kernels.h"
 #include "sky/sky.h"
 
 /* The frame of `v` (the anchor moved as a render would move it) and the model (maps, layers
@@ -25,6 +26,25 @@ static inline void test_bind_model(const overcast_sky *sky, GLuint frame_ubo)
 {
     glBindBufferBase(GL_UNIFORM_BUFFER, OVC_UBO_FRAME, frame_ubo);
     ovc_model_bind(&sky->model);
+}
+
+/* Makes the frame of `v` and its model (test_sky_frame), uploads the frame block into
+ * `frame_ubo`, binds it and the model (test_bind_model) and binds `out_buffer` at
+ * OVC_TEST_SSBO_OUT: what a probe kernel needs to run. */
+static inline overcast_status test_probe_view(overcast_sky *sky, const overcast_view *v,
+                                              GLuint frame_ubo, GLuint out_buffer)
+{
+    ovc_frame f;
+    overcast_status s = test_sky_frame(sky, v, &f);
+    if (s != OVERCAST_OK)
+        return s;
+    ovc_frame_block block;
+    ovc_frame_block_fill(&f, &block);
+    glBindBuffer(GL_UNIFORM_BUFFER, frame_ubo);
+    glBufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STATIC_DRAW);
+    test_bind_model(sky, frame_ubo);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TEST_SSBO_OUT, out_buffer);
+    return OVERCAST_OK;
 }
 
 /* Runs tests/column_probe.comp.glsl (`program`, the model bound) over side x side columns
