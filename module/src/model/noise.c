@@ -2,8 +2,8 @@
  * noise.c - creates the cloud model's tileable noise textures (noise.h): for each, a compute
  * program from shaders/model/noise_*.comp.glsl writes level 0 through an image unit,
  * glGenerateMipmap fills the chain, and the program is deleted. The host's GL state is saved
- * before and restored after (gl/glstate.h). Failures are found without glGetError, which would clear a host's pending
- * error: a program reports its own compile and link status, and a texture whose storage could
+ * before and restored after (gl/glstate.h). Failures are found without glGetError, which
+ * would clear a host's pending error: a program reports its own compile and link status, and a texture whose storage could
  * not be allocated is not immutable afterwards.
  */
 #include "model/noise.h"

@@ -263,8 +263,8 @@ overcast_status overcast_debug_image(overcast_sky *sky, const overcast_view *vie
     ovc_sky_model(sky, &f);
     ovc_sky_scene(sky, &f, view, width, height, &still, sun);
     if (kind == OVERCAST_DEBUG_DENSITY)
-        s = ovc_debug_slice(&sky->core, sky->slice_program[sky->model.block.weather_mapped ? 1 : 0], &f, &sky->model.block, width, height,
-                            allocator, out);
+        s = ovc_debug_slice(&sky->core, sky->slice_program[sky->model.block.weather_mapped ? 1 : 0],
+                            &f, &sky->model.block, width, height, allocator, out);
     else if (kind == OVERCAST_DEBUG_WEATHER)
         s = ovc_wmap_active(&sky->model.wmap)
                 ? ovc_debug_weather(&sky->core, &sky->model.wmap, layer, allocator, out)

@@ -291,7 +291,8 @@ static void find_nearest(const ovc_grid *g, double lat_deg, double lon_deg, doub
     double rdeg = radius / OVC_DEG;
     int b0 = band_of(g, fmax(lat_deg - rdeg, -90.0)), b1 = band_of(g, fmin(lat_deg + rdeg, 90.0));
     for (int b = b0; b <= b1; b++) {
-        double lat_lo = -90.0 + 180.0 * b / g->bucket_rows, lat_hi = lat_lo + 180.0 / g->bucket_rows;
+        double lat_lo = -90.0 + 180.0 * b / g->bucket_rows;
+        double lat_hi = lat_lo + 180.0 / g->bucket_rows;
         double polemost = fmax(fabs(lat_lo), fabs(lat_hi));
         long cols = g->band_cols[b];
         double c = cos(fmin(polemost, 90.0) * OVC_DEG);
