@@ -7,7 +7,8 @@
  * COR or AUTO and the station identifier, so that a station identifier that starts like a
  * group (Vietnam's VVxx, Chile's SCTx) is never read as one. The observation ends at RMK and
  * at the first trend (TEMPO, BECMG, NOSIG, INTER, PROBnn, FMnnnn): remarks and forecasts may
- * hold cloud groups too, but not observed ones. Groups, as WMO-No. 306 (FM 15 METAR) and the US Federal Meteorological Handbook No. 1 code them:
+ * hold cloud groups too, but not observed ones. Groups, as WMO-No. 306 (FM 15 METAR) and the
+ * US Federal Meteorological Handbook No. 1 code them:
  *
  *   FEW|SCT|BKN|OVC ddd|/// [CB|TCU|///]     a layer; base in hundreds of feet above the
  *                                           station, /// unknown; type CB, TCU, /// unknown
