@@ -26,11 +26,16 @@ typedef struct overcast_truth_image {
                             relative to a sun of irradiance 1), mean transmittance of the eye
                             ray (A) */
     float *std_error;    /* width x height: standard error of the mean luminance */
+    long paths_cut;      /* pixels whose paths were still unfinished when the dispatch cap
+                            (a guard against a hang) stopped the trace: must be 0 */
+    long dispatches;     /* how many dispatches the trace took */
 } overcast_truth_image;
 
 /* Traces `samples` paths per pixel (1..2^20) of `view` at its full viewport resolution, with
  * the sky's layers, sun and lighting; `seed` picks the random sequence (the same seed gives
- * the same image). One dispatch per sample, so no driver's loop limit cuts a path. Moves the
+ * the same image). Paths persist between dispatches, each dispatch advancing every pixel's
+ * path by at most a few thousand steps, so no driver's loop limit cuts a walk, however long;
+ * no bounce cap either (Russian roulette only). Moves the
  * sky's anchor as a render of the view would; does not touch the TAA. Leaves the host's GL
  * state as it was. Free the image with overcast_truth_release.
  * Returns OVERCAST_OK, OVERCAST_INVALID_ARGUMENT (samples out of range, a bad view: named),

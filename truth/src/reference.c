@@ -1,6 +1,8 @@
 /*
- * reference.c - runs truth/shaders/reference.comp.glsl one path per pixel per dispatch and
- * turns the sums into means and standard errors; see overcast_truth.h.
+ * reference.c - runs truth/shaders/reference.comp.glsl, whose paths persist between
+ * dispatches (each advances a pixel's path by at most OVC_TRUTH_STEPS tentative collisions),
+ * until every pixel has all its samples, and turns the sums into means and standard errors;
+ * see overcast_truth.h.
  */
 #include "overcast_truth.h"
 
@@ -39,7 +41,8 @@ overcast_status overcast_truth_render(overcast_sky *sky, const overcast_view *vi
     }
     ovc_gl_scope scope = {0};
     ovc_sky_scene_scope(sky, &scope);
-    scope.storage_buffers = 1u << OVC_TRUTH_SSBO_ACCUM | 1u << OVC_TRUTH_SSBO_MOMENTS;
+    scope.storage_buffers = 1u << OVC_TRUTH_SSBO_ACCUM | 1u << OVC_TRUTH_SSBO_MOMENTS |
+                            1u << OVC_TRUTH_SSBO_PATHS | 1u << OVC_TRUTH_SSBO_ACTIVE;
     ovc_gl_guard guard;
     ovc_gl_guard_begin(&guard, &scope, sky->gl_policy, sky->gles);
     ovc_sky_model(sky, &f);
@@ -54,24 +57,54 @@ overcast_status overcast_truth_render(overcast_sky *sky, const overcast_view *vi
         double sun[2];
         ovc_sky_sun_at(sky, f.latitude_deg, f.longitude_deg, sun);
         ovc_sky_scene(sky, &f, view, w, h, &still, sun);
-        GLuint ssbo[2];
-        glGenBuffers(2, ssbo);
+        GLuint ssbo[4];
+        glGenBuffers(4, ssbo);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TRUTH_SSBO_ACCUM, ssbo[0]);
         glBufferData(GL_SHADER_STORAGE_BUFFER, (GLsizeiptr)n * 4 * (GLsizeiptr)sizeof(float),
                      zeros, GL_DYNAMIC_COPY);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TRUTH_SSBO_MOMENTS, ssbo[1]);
         glBufferData(GL_SHADER_STORAGE_BUFFER, (GLsizeiptr)n * (GLsizeiptr)sizeof(float), zeros,
                      GL_DYNAMIC_COPY);
+        /* The paths: all zero is every pixel at its first sample's start. */
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TRUTH_SSBO_PATHS, ssbo[2]);
+        glBufferData(GL_SHADER_STORAGE_BUFFER, (GLsizeiptr)n * OVC_TRUTH_PATH_BYTES, NULL,
+                     GL_DYNAMIC_COPY);
+        for (int k = 0; k < OVC_TRUTH_PATH_BYTES / 16; k++)
+            glBufferSubData(GL_SHADER_STORAGE_BUFFER, (GLintptr)k * n * 16, (GLsizeiptr)n * 16,
+                            zeros);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TRUTH_SSBO_ACTIVE, ssbo[3]);
+        glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(GLuint), NULL, GL_DYNAMIC_READ);
         glUseProgram(program);
         glUniform2i(glGetUniformLocation(program, "u_size"), w, h);
         glUniform1ui(glGetUniformLocation(program, "u_seed"), seed);
-        const GLint sample_at = glGetUniformLocation(program, "u_sample");
-        for (int k = 0; k < samples; k++) {
-            glUniform1ui(sample_at, (GLuint)k);
+        glUniform1i(glGetUniformLocation(program, "u_samples"), samples);
+        /* Dispatch until no pixel has work left. The cap only guards against a hang (a path
+         * that never ends would be a bug): 256 dispatches of OVC_TRUTH_STEPS collisions per
+         * sample is hundreds of times what a walk through a tau-50 deck takes. A pixel still
+         * busy at the cap is counted in paths_cut. */
+        const long cap = 64 + 256L * samples;
+        GLuint busy = 1;
+        long rounds = 0;
+        while (busy > 0 && rounds < cap) {
+            const GLuint none = 0;
+            glBindBuffer(GL_SHADER_STORAGE_BUFFER, ssbo[3]);
+            glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof none, &none);
             glDispatchCompute((GLuint)(w + OVC_GROUP_SIDE - 1) / OVC_GROUP_SIDE,
                               (GLuint)(h + OVC_GROUP_SIDE - 1) / OVC_GROUP_SIDE, 1);
-            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+            const GLuint *count = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, sizeof busy,
+                                                   GL_MAP_READ_BIT);
+            busy = count ? *count : 0;
+            glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
+            if (!count) {
+                s = ovc_fail(&sky->core, OVERCAST_GL_ERROR, "overcast_truth_render: the work "
+                             "counter could not be read");
+                break;
+            }
+            rounds++;
         }
+        out->paths_cut = busy;
+        out->dispatches = rounds;
         glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
         glBindBuffer(GL_SHADER_STORAGE_BUFFER, ssbo[0]);
         const float *sum = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0,
@@ -96,7 +129,7 @@ overcast_status overcast_truth_render(overcast_sky *sky, const overcast_view *vi
         if (!sum || !m2)
             s = ovc_fail(&sky->core, OVERCAST_GL_ERROR, "overcast_truth_render: the result "
                          "buffers could not be read");
-        glDeleteBuffers(2, ssbo);
+        glDeleteBuffers(4, ssbo);
         out->width = w;
         out->height = h;
         out->samples = samples;
