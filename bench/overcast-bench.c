@@ -6,7 +6,9 @@
  * queries) and on the wall clock (glFinish), and measuring the converged result's error
  * against the reference. Writes results.csv, a gnuplot script and its chart (PNG and SVG):
  * error against time per scene, the Pareto front drawn, every preset labelled.
- * With --stability it renders the stress scenes instead (stability.csv).
+ * With --stability it renders the stress scenes instead (stability.csv). With --slabs it
+ * renders the uniform-slab cases of tests/test_truth_slab.c with the presets and the tracer
+ * (slabs.csv): how far the real-time light is from the truth from thin to thick.
  *
  * Errors (README "Ground truth"): with L the luminance of the clouds' radiance, T the eye
  * ray's transmittance, means over the image's pixels:
@@ -108,7 +110,7 @@ typedef struct result {
 typedef struct options {
     const char *out;
     int width, height, samples;
-    bool quick, stability;
+    bool quick, stability, slabs;
 } options;
 
 static int make_configs(config *c, bool quick)
@@ -385,13 +387,137 @@ static int write_chart(const options *o, const char *renderer, int nconfig)
     return system(cmd);
 }
 
+/* The mean luminance of a view's converged clouds under preset `quality` with the slab's
+ * physics (`physics`: phase, g, sun, no sky, black ground) and its GPU ms per frame. */
+static double slab_render(overcast_sky *sky, const overcast_view *v, overcast_quality quality,
+                          const overcast_lighting *physics, double *gpu_ms)
+{
+    config c;
+    memset(&c, 0, sizeof c);
+    c.quality = quality;
+    c.lighting = *physics;
+    c.window = 8;
+    overcast_truth_image blank;
+    memset(&blank, 0, sizeof blank);
+    blank.width = v->viewport[2];
+    blank.height = v->viewport[3];
+    int n = blank.width * blank.height;
+    float *zero = calloc((size_t)n * 4, sizeof(float));
+    float *se = calloc((size_t)n, sizeof(float));
+    unsigned char *mask = malloc((size_t)n);
+    memset(mask, 1, (size_t)n);
+    blank.rgbt = zero;
+    blank.std_error = se;
+    result r;
+    memset(&r, 0, sizeof r);
+    run_config(sky, v, &c, &blank, mask, &r);
+    float *img = malloc((size_t)n * 4 * sizeof(float));
+    read_result(sky, blank.width, blank.height, img);
+    double sum = 0.0;
+    for (int i = 0; i < n; i++)
+        sum += 0.2126 * img[4 * i] + 0.7152 * img[4 * i + 1] + 0.0722 * img[4 * i + 2];
+    free(img);
+    free(zero);
+    free(se);
+    free(mask);
+    *gpu_ms = r.gpu_ms;
+    return sum / n;
+}
+
+/* tests/test_truth_slab.c's slab below the camera: 1000 m at 1500 m, albedo 1, sun of
+ * irradiance 1 at 45 deg, no sky light, a black ground; each preset's luminance over an 8x8
+ * view of 1 deg against the tracer's (256 paths per pixel). */
+static int run_slabs(overcast_sky *sky, const options *o)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/slabs.csv", o->out);
+    FILE *csv = fopen(path, "w");
+    if (!csv) {
+        fprintf(stderr, "overcast-bench: cannot write %s\n", path);
+        return 1;
+    }
+    fprintf(csv, "tau,g,view,reference,reference_se,paths_cut,low,balanced,high,seed,"
+                 "low_ms,balanced_ms,high_ms,seed_ms\n");
+    const double taus[4] = {2.0, 10.0, 25.0, 50.0}, gs[2] = {0.0, 0.85};
+    const struct {
+        const char *name;
+        double pitch, az;
+    } views[3] = {{"zenith", 90.0, 0.0}, {"30 up toward the sun", 30.0, 0.0},
+                  {"30 up away from the sun", 30.0, 180.0}};
+    const overcast_quality presets[4] = {OVERCAST_QUALITY_LOW, OVERCAST_QUALITY_BALANCED,
+                                         OVERCAST_QUALITY_HIGH, OVERCAST_QUALITY_SEED};
+    int status = 0;
+    printf("slab (1000 m, albedo 1, sun 45 deg, no sky, black ground): preset / tracer\n");
+    printf("%-5s %-5s %-24s %-18s %7s %9s %7s %7s\n", "tau", "g", "view", "tracer", "low",
+           "balanced", "high", "seed");
+    for (int t = 0; t < 4; t++)
+        for (int k = 0; k < 2; k++) {
+            overcast_layer slab = {OVERCAST_CLOUD_STRATUS, 1.0, 1500.0, 1000.0, 0.0, 0.0,
+                                   taus[t] / 1000.0, 1.0, OVERCAST_LAYER_GIVEN_ALBEDO};
+            overcast_lighting physics;
+            memset(&physics, 0, sizeof physics);
+            physics.phase = gs[k] == 0.0 ? OVERCAST_PHASE_ISOTROPIC : OVERCAST_PHASE_HG;
+            physics.g = gs[k];
+            for (int c = 0; c < 3; c++)
+                physics.sun_irradiance[c] = 1.0;
+            physics.given = OVERCAST_LIGHTING_GIVEN_G | OVERCAST_LIGHTING_GIVEN_SUN_IRRADIANCE |
+                            OVERCAST_LIGHTING_GIVEN_AMBIENT_SKY |
+                            OVERCAST_LIGHTING_GIVEN_GROUND_ALBEDO;
+            if (overcast_set_layers(sky, &slab, 1) != OVERCAST_OK ||
+                overcast_set_sun(sky, 180.0, 45.0) != OVERCAST_OK) {
+                fprintf(stderr, "overcast-bench: slab: %s\n", overcast_last_error(sky));
+                fclose(csv);
+                return 1;
+            }
+            for (int v = 0; v < 3; v++) {
+                overcast_view view = support_view_at(47.0, 8.0, 2.0, 180.0 + views[v].az,
+                                                     views[v].pitch, 8, 8, 1.0);
+                overcast_set_lighting(sky, &physics); /* the tracer: this physics */
+                overcast_truth_image ref;
+                if (overcast_truth_render(sky, &view, o->samples, 11u + (uint32_t)v, &ref) !=
+                    OVERCAST_OK) {
+                    fprintf(stderr, "overcast-bench: slab reference: %s\n",
+                            overcast_last_error(sky));
+                    status = 1;
+                    continue;
+                }
+                double mean = 0.0, var = 0.0;
+                int n = ref.width * ref.height;
+                for (int i = 0; i < n; i++) {
+                    const float *p = ref.rgbt + 4 * i;
+                    mean += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+                    var += (double)ref.std_error[i] * ref.std_error[i];
+                }
+                mean /= n;
+                double se = sqrt(var) / n;
+                long cut = ref.paths_cut;
+                overcast_truth_release(sky, &ref);
+                if (cut > 0)
+                    status = 1;
+                double got[4], ms[4];
+                for (int q = 0; q < 4; q++)
+                    got[q] = slab_render(sky, &view, presets[q], &physics, &ms[q]) / mean;
+                printf("%-5.0f %-5.2f %-24s %.5f +- %.5f %7.3f %9.3f %7.3f %7.3f\n", taus[t],
+                       gs[k], views[v].name, mean, se, got[0], got[1], got[2], got[3]);
+                fprintf(csv, "%.0f,%.2f,%s,%.6f,%.6f,%ld,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f\n",
+                        taus[t], gs[k], views[v].name, mean, se, cut, got[0], got[1], got[2],
+                        got[3], ms[0], ms[1], ms[2], ms[3]);
+            }
+        }
+    fclose(csv);
+    printf("overcast-bench: wrote %s\n", path);
+    return status;
+}
+
 static int usage(void)
 {
-    fputs("usage: overcast-bench [--quick] [--stability] [--out DIR] [--size WxH] "
+    fputs("usage: overcast-bench [--quick] [--stability] [--slabs] [--out DIR] [--size WxH] "
           "[--samples N] [--help]\n"
           "  --quick       two scenes, the presets, 32x18, 16 paths: seconds (the test suite)\n"
           "  --stability   the stress scenes with the balanced preset (stability.csv); with\n"
           "                --quick all of them at 32x18, 16 paths\n"
+          "  --slabs       the uniform slabs (tau 2-50, isotropic and HG 0.85, three views):\n"
+          "                each preset's radiance against the tracer's (slabs.csv)\n"
           "  --out DIR     where results.csv, chart.png, chart.svg go (default bench-results)\n"
           "  --size WxH    image size (default 64x36)\n"
           "  --samples N   reference paths per pixel (default 256)\n", stderr);
@@ -401,9 +527,10 @@ static int usage(void)
 int main(int argc, char **argv)
 {
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines as they come, also into a log */
-    options o = {"bench-results", 64, 36, 256, false, false};
+    options o = {"bench-results", 64, 36, 256, false, false, false};
     static const struct option long_options[] = {
         {"quick", no_argument, NULL, 'q'},    {"stability", no_argument, NULL, 's'},
+        {"slabs", no_argument, NULL, 'b'},
         {"out", required_argument, NULL, 'o'}, {"size", required_argument, NULL, 'z'},
         {"samples", required_argument, NULL, 'n'}, {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
@@ -414,6 +541,7 @@ int main(int argc, char **argv)
         switch (c) {
         case 'q': o.quick = true; break;
         case 's': o.stability = true; break;
+        case 'b': o.slabs = true; break;
         case 'o': o.out = optarg; break;
         case 'z':
             if (sscanf(optarg, "%dx%d%c", &o.width, &o.height, &tail) != 2 || o.width < 4 ||
@@ -472,6 +600,12 @@ int main(int argc, char **argv)
         hgl_destroy(ctx);
         return 1;
     }
+    if (o.slabs) {
+        int status = run_slabs(sky, &o);
+        overcast_destroy(sky);
+        hgl_destroy(ctx);
+        return status;
+    }
     config configs[40];
     int nconfig = o.stability ? 1 : make_configs(configs, o.quick);
     if (o.stability) {
@@ -522,8 +656,11 @@ int main(int argc, char **argv)
         int ref_invalid = 0;
         for (int i = 0; i < ref.width * ref.height * 4; i++)
             ref_invalid += !isfinite(ref.rgbt[i]);
-        printf("%s: reference %d paths per pixel in %.1f s%s\n", sc->name, o.samples,
-               (now_ms() - t0) * 1e-3, ref_invalid ? " (INVALID VALUES)" : "");
+        printf("%s: reference %d paths per pixel in %.1f s (%ld dispatches, %ld paths cut)%s\n",
+               sc->name, o.samples, (now_ms() - t0) * 1e-3, ref.dispatches, ref.paths_cut,
+               ref_invalid ? " (INVALID VALUES)" : "");
+        if (ref.paths_cut > 0)
+            status = 1; /* a reference with cut paths is biased dark: the run fails */
         unsigned char *mask = malloc((size_t)o.width * (size_t)o.height);
         int kept = sun_mask(sky, &v, mask);
         if (kept < o.width * o.height)
