@@ -97,10 +97,11 @@ int point_segments(vec3 o, vec3 d, float t_end, out vec2 seg[OVC_MAX_SEGMENTS],
 // Delta-scaling of a near-delta forward lobe (Joseph, Wiscombe & Weinman 1976): with the
 // Jendersie-d'Eon phase, whose HG lobe (g 0.9946 at d = 20 um, half of the scattering) is
 // 0.3 deg wide, that lobe counts as no scattering at all: sigma_t' = sigma_t (1 - a f),
-// albedo a' = a (1 - f) / (1 - a f), phase the Draine lobe alone, f the lobe's weight. It
-// changes radiance only within about 1 deg of the sun's direction, and without it paths
-// sent toward the sun by the lobe are fireflies thousands of times the mean that 256 paths
-// per pixel did not average out. 0 for the other phase kinds (HG is scattered as it is).
+// albedo a' = a (1 - f) / (1 - a f), phase the Draine lobe alone, f the lobe's weight.
+// Without it paths sent toward the sun by the lobe are fireflies thousands of times the mean
+// that 256 paths per pixel did not average out. Its cost: the single-scattered sunlight loses
+// the lobe's share of the phase function, 0.51 at 5 deg from the sun, 0.13 at 10, 0.03 at 20,
+// 0.13 at 90 (README "Ground truth"). 0 for the other phase kinds (HG is scattered as it is).
 float delta_fraction()
 {
     vec4 p = ovc_render.phase_params;
