@@ -163,6 +163,7 @@ static void test_tracer(void)
         CHECK_EQ_INT(overcast_truth_render(sky, &v, counts[i], 1u, &a), OVERCAST_OK);
         CHECK_EQ_INT(overcast_truth_render(sky, &v, counts[i], 2u, &b), OVERCAST_OK);
         noise[i] = a.rgbt ? rms_difference(&a, &b) / sqrt(2.0) : 0.0;
+        CHECK(a.paths_cut == 0 && b.paths_cut == 0); /* every walk ended by itself */
         for (int k = 0; a.rgbt && k < a.width * a.height * 4; k++)
             bad += !isfinite(a.rgbt[k]) || a.rgbt[k] < 0.0f || !isfinite(b.rgbt[k]);
         if (i == 0) {
