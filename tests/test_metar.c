@@ -343,21 +343,22 @@ static void test_limits(void)
     overcast_layer out[OVERCAST_MAX_LAYERS];
     int count = 0;
     overcast_message msg = {{0}};
-    /* Base 000: at the station; the lowest station Overcast allows. */
+    /* Constructed reports at one station (LLOV) that probe the edges of the code.
+     * Base 000: at the station; the lowest station Overcast allows. */
     CHECK_EQ_INT(ovc_metar_layers("LLOV 011200Z VV000", -500.0, out, 4, &count, &msg),
                  OVERCAST_OK);
     CHECK_EQ_INT(count, 1);
     CHECK_NEAR(out[0].base_m, -500.0, 0.0);
     CHECK_EQ_INT(out[0].type, OVERCAST_CLOUD_STRATUS);
     /* 999 hundred feet is 30450 m: beyond the 20000 m a layer's base may have. */
-    CHECK_EQ_INT(ovc_metar_layers("XXXX 011200Z FEW050 OVC999", 0.0, out, 4, &count, &msg),
+    CHECK_EQ_INT(ovc_metar_layers("LLOV 011200Z FEW050 OVC999", 0.0, out, 4, &count, &msg),
                  OVERCAST_OK);
     CHECK_EQ_INT(count, 1);
     CHECK_CONTAINS(msg.text, "skipped OVC999: base 30450 m");
     printf("  %s\n", msg.text);
     /* From the highest station: FEW360 is at 19972.8 m, FEW370 at 20277.6 m. A CB up there
      * ends at the 25000 m the layers end at. */
-    CHECK_EQ_INT(ovc_metar_layers("XXXX 011200Z FEW360CB FEW370", 9000.0, out, 4, &count, &msg),
+    CHECK_EQ_INT(ovc_metar_layers("LLOV 011200Z FEW360CB FEW370", 9000.0, out, 4, &count, &msg),
                  OVERCAST_OK);
     CHECK_EQ_INT(count, 1);
     CHECK_NEAR(out[0].base_m, 9000.0 + FT(36000), 1e-6);
@@ -365,20 +366,20 @@ static void test_limits(void)
     CHECK_CONTAINS(msg.text, "skipped FEW370");
     check_invariants(out, count);
     /* Bases 100 ft apart, 30 m: only one layer, the larger amount. */
-    CHECK_EQ_INT(ovc_metar_layers("XXXX 011200Z FEW010 SCT011 BKN012 OVC013", 0.0, out, 4,
+    CHECK_EQ_INT(ovc_metar_layers("LLOV 011200Z FEW010 SCT011 BKN012 OVC013", 0.0, out, 4,
                                   &count, &msg), OVERCAST_OK);
     CHECK_EQ_INT(count, 1);
     CHECK_EQ_INT(out[0].type, OVERCAST_CLOUD_STRATOCUMULUS);
     CHECK_NEAR(out[0].coverage, 1.0, 0.0);
     printf("  %s\n", msg.text);
     /* Bases exactly 150 m apart... 500 ft is 152.4 m: both kept, 52.4 m and 100 m apart. */
-    CHECK_EQ_INT(ovc_metar_layers("XXXX 011200Z BKN010 BKN015", 0.0, out, 4, &count, &msg),
+    CHECK_EQ_INT(ovc_metar_layers("LLOV 011200Z BKN010 BKN015", 0.0, out, 4, &count, &msg),
                  OVERCAST_OK);
     CHECK_EQ_INT(count, 2);
     CHECK_NEAR(out[0].thickness_m, FT(500) - 100.0, 1e-9);
     check_invariants(out, count);
     /* 16 cloud groups are read; a 17th is not a METAR. */
-    char many[512] = "XXXX 011200Z";
+    char many[512] = "LLOV 011200Z";
     for (int i = 0; i < 16; i++) {
         char g[16];
         snprintf(g, sizeof g, " FEW%03d", 10 + 10 * i);
@@ -391,7 +392,7 @@ static void test_limits(void)
     CHECK_EQ_INT(ovc_metar_layers(many, 0.0, out, 4, &count, &msg), OVERCAST_FORMAT_ERROR);
     CHECK_CONTAINS(msg.text, "more than 16 cloud groups");
     /* '=' ends the report: what follows (a second report) is not read. */
-    CHECK_EQ_INT(ovc_metar_layers("XXXX 011200Z FEW020= YYYY 011200Z OVC005", 0.0, out, 4,
+    CHECK_EQ_INT(ovc_metar_layers("LLOV 011200Z FEW020= LLBG 011200Z OVC005", 0.0, out, 4,
                                   &count, &msg), OVERCAST_OK);
     CHECK_EQ_INT(count, 1);
     CHECK_EQ_INT(out[0].type, OVERCAST_CLOUD_CUMULUS);
@@ -477,13 +478,13 @@ static void test_garbage(void)
     CHECK_EQ_INT(ovc_metar_layers(s, 0.0, out, 4, &count, &msg), OVERCAST_FORMAT_ERROR);
     CHECK_CONTAINS(msg.text, "more than 16 cloud groups");
     memset(s, '0', big);
-    memcpy(s, "XXXX 011200Z BKN", 16);
+    memcpy(s, "LLOV 011200Z BKN", 16);
     CHECK_EQ_INT(ovc_metar_layers(s, 0.0, out, 4, &count, &msg), OVERCAST_FORMAT_ERROR);
     CHECK_CONTAINS(msg.text, "bytes)");
     CHECK(strlen(msg.text) < sizeof msg.text);
     printf("  %s\n", msg.text);
     /* Unprintable bytes in a malformed token are shown escaped. */
-    CHECK_EQ_INT(ovc_metar_layers("XXXX 011200Z SCT\x01\xff" "0", 0.0, out, 4, &count, &msg),
+    CHECK_EQ_INT(ovc_metar_layers("LLOV 011200Z SCT\x01\xff" "0", 0.0, out, 4, &count, &msg),
                  OVERCAST_FORMAT_ERROR);
     CHECK_CONTAINS(msg.text, "SCT\\x01\\xff0");
     free(s);
