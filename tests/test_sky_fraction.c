@@ -10,6 +10,7 @@
 #include "test_env.h"
 #include "test_sky.h"
 #include "test_gl.h"
+#include "view.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,14 +37,8 @@ typedef struct probe {
 /* Sets one layer and binds the model for a camera on the ground at (10 N, 20 E). */
 static void prepare(probe *p, overcast_layer l)
 {
-    overcast_view v;
-    memset(&v, 0, sizeof v);
-    v.latitude_deg = 10.0;
-    v.longitude_deg = 20.0;
-    v.projection[0] = v.projection[5] = 1.0f;
-    v.projection[10] = v.projection[11] = -1.0f;
-    v.projection[14] = -2.0f;
-    v.viewport[2] = v.viewport[3] = 16;
+    /* A 16 x 16 view of 90 deg: only its position matters here. */
+    overcast_view v = support_view_at(10.0, 20.0, 0.0, 0.0, 0.0, 16, 16, 90.0);
     CHECK_EQ_INT(overcast_set_layers(p->sky, &l, 1), OVERCAST_OK);
     CHECK_EQ_INT(test_probe_view(p->sky, &v, p->buffers[0], p->buffers[1]), OVERCAST_OK);
 }

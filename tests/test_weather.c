@@ -11,6 +11,7 @@
 #include "model/weather_map.h"
 #include "sky/sky.h"
 #include "test_gl.h"
+#include "view.h"
 #include "test_hooks.h"
 #include "test_paths.h"
 #include "weather/grid.h"
@@ -403,15 +404,8 @@ static void test_transition(overcast_sky *sky)
     g.layers[0].coverage = a;
     CHECK_EQ_INT(overcast_set_weather_transition(sky, 20.0), OVERCAST_OK);
     CHECK_EQ_INT(overcast_set_weather_grid(sky, &g), OVERCAST_OK);
-    overcast_view v;
-    memset(&v, 0, sizeof v);
-    v.latitude_deg = 10.0;
-    v.longitude_deg = -60.0;
-    v.height_m = 1000.0;
-    v.projection[0] = v.projection[5] = 1.0f;
-    v.projection[10] = v.projection[11] = -1.0f;
-    v.projection[14] = -2.0f;
-    v.viewport[2] = v.viewport[3] = 16;
+    /* A 16 x 16 view of 90 deg: only its position matters here. */
+    overcast_view v = support_view_at(10.0, -60.0, 1000.0, 0.0, 0.0, 16, 16, 90.0);
     v.time_s = 0.0;
     CHECK_EQ_INT(overcast_prepare(sky, &v), OVERCAST_OK); /* the first map: built at once */
     CHECK_NEAR(sample_cov(sky, 10.0, -60.0), 0.2, 1e-6);
@@ -473,15 +467,8 @@ static void test_weather_view(overcast_sky *sky)
     static float cov[NI * NJ], base[NI * NJ], top[NI * NJ];
     overcast_weather_grid g = host_grid(false, false, false, cov, base, top);
     CHECK_EQ_INT(overcast_set_weather_grid(sky, &g), OVERCAST_OK);
-    overcast_view v;
-    memset(&v, 0, sizeof v);
-    v.latitude_deg = 33.0;
-    v.longitude_deg = 44.0;
-    v.height_m = 2000.0;
-    v.projection[0] = v.projection[5] = 1.0f;
-    v.projection[10] = v.projection[11] = -1.0f;
-    v.projection[14] = -2.0f;
-    v.viewport[2] = v.viewport[3] = 16;
+    /* A 16 x 16 view of 90 deg: only its position matters here. */
+    overcast_view v = support_view_at(33.0, 44.0, 2000.0, 0.0, 0.0, 16, 16, 90.0);
     v.time_s = 1000.0;
     overcast_image img;
     CHECK_EQ_INT(overcast_debug_image(sky, &v, OVERCAST_DEBUG_WEATHER, 0, 16, 16, NULL, &img),

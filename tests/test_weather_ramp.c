@@ -11,6 +11,7 @@
 #include "render/render.h"
 #include "test_env.h"
 #include "test_gl.h"
+#include "view.h"
 #include "test_sky.h"
 
 #include <math.h>
@@ -36,14 +37,8 @@ static double ramp(double lon)
 /* The fraction of columns thicker than 0.1 in the 154 km square centred at (0, lon). */
 static double fraction_at(probe *p, double lon)
 {
-    overcast_view v;
-    memset(&v, 0, sizeof v);
-    v.latitude_deg = 0.0;
-    v.longitude_deg = lon;
-    v.projection[0] = v.projection[5] = 1.0f;
-    v.projection[10] = v.projection[11] = -1.0f;
-    v.projection[14] = -2.0f;
-    v.viewport[2] = v.viewport[3] = 16;
+    /* A 16 x 16 view of 90 deg: only its position matters here. */
+    overcast_view v = support_view_at(0.0, lon, 0.0, 0.0, 0.0, 16, 16, 90.0);
     v.time_s = (p->time_s += 1.0); /* a new view time: the weather map follows the camera */
     CHECK_EQ_INT(test_probe_view(p->sky, &v, p->buffers[0], p->buffers[1]), OVERCAST_OK);
     CHECK_EQ_INT(p->sky->model.block.weather_mapped, 1);
