@@ -99,7 +99,10 @@ static void usage(FILE *f)
           "  --preset NAME       quality preset: low, balanced (default), high, seed (the\n"
           "                      seed's own settings); flags given override its knobs\n"
           "  --diameter UM       droplet diameter for jd, 5..50 (default 20)\n"
-          "  --octaves N         multiple-scattering octaves, 1..16 (default 8)\n"
+          "  --ms NAME           multiple scattering: two-stream-series (the presets'),\n"
+          "                      two-stream, or octaves (the seed's; --octaves and --octave-*\n"
+          "                      act only under it)\n"
+          "  --octaves N         Wrenninge octaves, 1..16 (default 8)\n"
           "  --steps N           primary samples across a layer near the camera (default 96)\n"
           "  --light-steps N     samples toward the sun (default 6)\n"
           "  --render-scale S    cloud resolution relative to the image, 0.1..1 (default 0.5)\n"
@@ -261,6 +264,7 @@ enum flag_id {
     FLAG_SUN_AZ,
     FLAG_SUN_EL,
     FLAG_PHASE,
+    FLAG_MS,
     FLAG_PRESET,
     FLAG_DIAMETER,
     FLAG_OCTAVES,
@@ -313,6 +317,7 @@ static const struct option flags[] = {
     {"sun-az", required_argument, NULL, FLAG_SUN_AZ},
     {"sun-el", required_argument, NULL, FLAG_SUN_EL},
     {"phase", required_argument, NULL, FLAG_PHASE},
+    {"ms", required_argument, NULL, FLAG_MS},
     {"preset", required_argument, NULL, FLAG_PRESET},
     {"diameter", required_argument, NULL, FLAG_DIAMETER},
     {"octaves", required_argument, NULL, FLAG_OCTAVES},
@@ -525,6 +530,18 @@ static int parse_options(int argc, char **argv, options *o)
             if (o->lighting.phase == OVERCAST_PHASE_DEFAULT)
                 return fail_usage("--phase \"%s\": expected isotropic, hg, two-lobe, jd or "
                                   "hg-draine", v);
+            break;
+        }
+        case FLAG_MS: {
+            static const char *const names[] = {"octaves", "two-stream", "two-stream-series"};
+            o->lighting.multiple_scattering = OVERCAST_MS_DEFAULT;
+            for (int k = 0; k < 3; k++)
+                if (strcmp(v, names[k]) == 0)
+                    o->lighting.multiple_scattering =
+                        (overcast_multiple_scattering)(OVERCAST_MS_OCTAVES + k);
+            if (o->lighting.multiple_scattering == OVERCAST_MS_DEFAULT)
+                return fail_usage("--ms \"%s\": expected octaves, two-stream or "
+                                  "two-stream-series", v);
             break;
         }
         case FLAG_PRESET: {

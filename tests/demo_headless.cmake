@@ -60,12 +60,16 @@ expect_file(${OUT}/default.png)
 # A uniform layer (constant extinction 0.02/m, albedo 0.999) from --layers, and the lighting
 # knobs as flags.
 expect_run(0 "wrote ${OUT}/uniform.png" --headless --size 96x54 --alt 300 --pitch 20
-           --layers stratus:1:800:400:0:0:0.02:0.999 --phase hg --g 0.7 --octaves 4
+           --layers stratus:1:800:400:0:0:0.02:0.999 --phase hg --g 0.7 --ms octaves --octaves 4
            --octave-a 0.4 --octave-b 0.6 --octave-c 0.8 --steps 64 --light-steps 8
            --light-step 30 --light-growth 1.5 --step-growth 20000 --max-distance 50000
            --ground-albedo 0.3 --ambient 0.1,0.1,0.2 --sun-irradiance 2,2,1.9
            --render-scale 1 --sun-az 120 --sun-el 30 --diameter 10 --out ${OUT}/uniform.png)
 expect_file(${OUT}/uniform.png)
+expect_run(0 "wrote ${OUT}/two-stream.png" --headless --size 64x36 --ms two-stream
+           --out ${OUT}/two-stream.png)
+expect_file(${OUT}/two-stream.png)
+expect_run(2 "--ms \"diffusion\"" --headless --ms diffusion)
 expect_run(1 "layers[0].extinction_per_m = 5" --headless --size 32x18
            --layers stratus:1:800:400:0:0:5 --out ${OUT}/x.png)
 expect_run(1 "lighting.octave_contribution = 7" --headless --size 32x18 --octave-b 7

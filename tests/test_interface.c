@@ -59,11 +59,11 @@ static const member layers_members[] = {
 
 #define R(field) M("OvcRender", ovc_render_block, field)
 static const member render_members[] = {
-    R(sun_dir), R(sun_visible), R(sun_irradiance), R(ground_albedo), R(ambient_sky), R(pad0),
+    R(sun_dir), R(sun_visible), R(sun_irradiance), R(ground_albedo), R(ambient_sky), R(phase_g),
     R(phase_params), R(octave_a), R(octave_b), R(octave_c), R(octave_count), R(max_distance_m),
     R(steps), R(light_steps), R(light_step_m), R(target_size), R(light_step_growth),
     R(step_growth_m), R(depth_kind), R(log_depth_c), R(log_depth_far_m), R(phase_kind),
-    R(taa_rooks), R(taa_segment), R(taa_window), R(taa_noise_phase), R(pad1), R(pad2),
+    R(taa_rooks), R(taa_segment), R(taa_window), R(taa_noise_phase), R(ms_model), R(light_reach),
 };
 
 #define TB(field) M("OvcTemporal", ovc_temporal_block, field)

@@ -176,6 +176,41 @@ static void run_on(hgl_api api, int major, int minor)
         }
     }
 
+    /* The two-stream field (render/two_stream.glsl), both of its branches: albedo 0.5-1,
+     * asymmetry 0-0.6, mu0 0.2-1, depth anywhere in slabs of 0.2-100, black and grey ground
+     * under a deck or 45 % covered,
+     * each of the four outputs. Compared absolutely, against the field's scale (the sky's
+     * top radiance 1, the sun's up to 3 mu0 / 4 pi ~ 0.24): the terms added (cosh, sinh,
+     * exp up to 40, Cramer's rule) reach about 10 and cancel near the bottom of thick slabs,
+     * where the field is small; float keeps 10 x 6e-8 x a few dozen operations, 2e-5. */
+    const float depths[4] = {0.2f, 3.0f, 25.0f, 100.0f};
+    double worst_ts = 0.0;
+    c->function = 7;
+    for (int d = 0; d < 4; d++)
+        for (int comp = 0; comp < 4; comp++) {
+            float ground = comp % 2 ? 0.25f : 0.0f;
+            c->octaves[0] = depths[d];
+            c->octaves[1] = ground;
+            c->octaves[2] = (float)comp;
+            c->octaves[3] = d % 2 ? 0.45f : 1.0f; /* the ground covered: all, or 45 % */
+            for (int i = 0; i < N; i++) {
+                float w = i < 64 ? 1.0f : (float)(0.5 + 0.5 * frand(&seed));
+                c->args[i][0] = w;
+                c->args[i][1] = (float)(0.6 * frand(&seed));
+                c->args[i][2] = (float)(0.2 + 0.8 * frand(&seed));
+                c->args[i][3] = (float)(depths[d] * frand(&seed));
+                double out[4];
+                ovc_two_stream(c->args[i][0], c->args[i][1], c->args[i][2], c->args[i][3],
+                               depths[d], ground, c->octaves[3], out);
+                c->expected[i] = out[comp];
+            }
+            run_cases(program, c, jd, got);
+            for (int i = 0; i < N; i++)
+                worst_ts = fmax(worst_ts, fabs(got[i] - c->expected[i]));
+        }
+    printf("two_stream       worst absolute error %.3g\n", worst_ts);
+    CHECK_NEAR(worst_ts, 0.0, 2e-5);
+
     free(c);
     free(got);
     glDeleteProgram(program);

@@ -87,6 +87,24 @@ static double slab_octaves(double sigma, double thickness, double mu_v, double m
     return sum;
 }
 
+/* The same slab under the local-slab models (multiple.glsl), by quadrature of the C twin's
+ * light along the view path (1e4 midpoints; the integrand is smooth: 1e-7 relative), sky
+ * radiance `sky` above, ground albedo `ground` below. */
+static double slab_two_stream(int series, double sigma, double thickness, double mu_v,
+                              double mu_s, double u, double g, double sky, double ground)
+{
+    const int steps = 10000;
+    double length = thickness / mu_v, ds = length / steps, sum = 0.0;
+    for (int k = 0; k < steps; k++) {
+        double s = (k + 0.5) * ds, z = s * mu_v;
+        double above = sigma * (thickness - z), below = sigma * z;
+        double light = ovc_ms_light(series, u, -mu_v, mu_s, above / mu_s, above, below, 1.0, g,
+                                    ovc_phase_hg(u, g), ground, 1.0, sky);
+        sum += exp(-sigma * s) * sigma * light * ds;
+    }
+    return sum;
+}
+
 static overcast_sky *make_sky(void)
 {
     overcast_desc d = {0};
@@ -106,6 +124,7 @@ static overcast_lighting slab_lighting(overcast_phase phase, int octaves)
     l.phase = phase;
     l.g = 0.5;
     l.octaves = octaves;
+    l.multiple_scattering = OVERCAST_MS_OCTAVES; /* the closed forms below are the octaves' */
     /* No sky light and a black ground: zeros meant as zeros. */
     l.given = OVERCAST_LIGHTING_GIVEN_AMBIENT_SKY | OVERCAST_LIGHTING_GIVEN_GROUND_ALBEDO;
     l.steps = 512;
@@ -114,11 +133,33 @@ static overcast_lighting slab_lighting(overcast_phase phase, int octaves)
     return l;
 }
 
+/* The slab tests' nine view/sun pairs: view and sun elevations, degrees. */
+static const double slab_pitches[3] = {90.0, 60.0, 35.0};
+static const double slab_suns[3] = {90.0, 60.0, 40.0};
+
+/* Renders the view `pitch_deg` up with the sun `sun_deg` up, 30 deg of azimuth aside (in the
+ * view's vertical plane), each view alone (no TAA across views); returns the centre pixel in
+ * c[4] and the cosines: mu_v, mu_s of the view and the sun with the vertical, u between them. */
+static void render_centre(overcast_sky *sky, float *rgba, double pitch_deg, double sun_deg,
+                          float c[4], double *mu_v, double *mu_s, double *u)
+{
+    CHECK_EQ_INT(overcast_set_sun(sky, 30.0, sun_deg), OVERCAST_OK);
+    overcast_view v = view_up(0.0, 0.0, pitch_deg);
+    overcast_reset_history(sky);
+    CHECK_EQ_INT(overcast_render_clouds(sky, &v), OVERCAST_OK);
+    read_clouds(sky, rgba, NULL);
+    memcpy(c, rgba + 4 * (SIZE / 2 * SIZE + SIZE / 2), 4 * sizeof(float));
+    *mu_v = sin(pitch_deg * DEG);
+    *mu_s = sin(sun_deg * DEG);
+    double dv[3] = {0.0, cos(pitch_deg * DEG), *mu_v};
+    double ds[3] = {sin(30.0 * DEG) * cos(sun_deg * DEG), cos(30.0 * DEG) * cos(sun_deg * DEG),
+                    *mu_s};
+    *u = dv[0] * ds[0] + dv[1] * ds[1] + dv[2] * ds[2];
+}
+
 static void test_slab(overcast_sky *sky)
 {
     CHECK_EQ_INT(overcast_set_layers(sky, &slab, 1), OVERCAST_OK);
-    const double pitches[] = {90.0, 60.0, 35.0};   /* view elevation */
-    const double suns[] = {90.0, 60.0, 40.0};      /* sun elevation */
     float *rgba = malloc(SIZE * SIZE * 4 * sizeof(float));
     double worst_l = 0.0, worst_t = 0.0, worst_oct = 0.0;
     for (int oct = 0; oct < 2; oct++) {
@@ -129,24 +170,15 @@ static void test_slab(overcast_sky *sky)
         CHECK_EQ_INT(overcast_set_lighting(sky, &l), OVERCAST_OK);
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++) {
-                /* The sun stands in the view's vertical plane, 30 deg of azimuth aside. */
-                CHECK_EQ_INT(overcast_set_sun(sky, 30.0, suns[j]), OVERCAST_OK);
-                overcast_view v = view_up(0.0, 0.0, pitches[i]);
-                overcast_reset_history(sky); /* each view alone: no TAA across views */
-                CHECK_EQ_INT(overcast_render_clouds(sky, &v), OVERCAST_OK);
-                read_clouds(sky, rgba, NULL);
-                const float *c = rgba + 4 * (SIZE / 2 * SIZE + SIZE / 2);
-                double mu_v = sin(pitches[i] * DEG), mu_s = sin(suns[j] * DEG);
-                double dv[3] = {0.0, cos(pitches[i] * DEG), mu_v};
-                double ds[3] = {sin(30.0 * DEG) * cos(suns[j] * DEG),
-                                cos(30.0 * DEG) * cos(suns[j] * DEG), mu_s};
-                double u = dv[0] * ds[0] + dv[1] * ds[1] + dv[2] * ds[2];
+                float c[4];
+                double mu_v, mu_s, u;
+                render_centre(sky, rgba, slab_pitches[i], slab_suns[j], c, &mu_v, &mu_s, &u);
                 double expect_t = exp(-2.0 / mu_v);
                 double expect_l = oct ? slab_octaves(0.01, 200.0, mu_v, mu_s, u, 0.5, 4, 0.5, 0.6, 0.7)
                                       : slab_single(2.0, mu_v, mu_s, ovc_phase_hg(u, 0.5));
                 double el = fabs(c[0] - expect_l) / expect_l, et = fabs(c[3] - expect_t) / expect_t;
                 printf("%s view %2.0f deg, sun %2.0f deg: L %.6f (closed form %.6f, %+.2f%%), "
-                       "T %.5f (%.5f)\n", oct ? "octaves 4" : "single   ", pitches[i], suns[j],
+                       "T %.5f (%.5f)\n", oct ? "octaves 4" : "single   ", slab_pitches[i], slab_suns[j],
                        c[0], expect_l, 100.0 * (c[0] - expect_l) / expect_l, c[3], expect_t);
                 if (oct)
                     worst_oct = fmax(worst_oct, el);
@@ -164,6 +196,42 @@ static void test_slab(overcast_sky *sky)
     CHECK_NEAR(worst_l, 0.0, 0.01);
     CHECK_NEAR(worst_oct, 0.0, 0.01);
     CHECK_NEAR(worst_t, 0.0, 0.01);
+    free(rgba);
+}
+
+/* The march under the local-slab models against the C twin's light integrated along the view
+ * (the depths above and below, the cosines and the sky and ground inputs the shader forms are
+ * what this checks), the same nine view/sun pairs, a sky of radiance 0.1 and a ground of
+ * albedo 0.3. 1 %, as above: the half floats (5e-4), the light path's sampling at a boundary,
+ * and the float solver (5e-6, test_math_gpu). */
+static void test_slab_two_stream(overcast_sky *sky)
+{
+    CHECK_EQ_INT(overcast_set_layers(sky, &slab, 1), OVERCAST_OK);
+    float *rgba = malloc(SIZE * SIZE * 4 * sizeof(float));
+    double worst[2] = {0.0, 0.0};
+    for (int series = 0; series < 2; series++) {
+        overcast_lighting l = slab_lighting(OVERCAST_PHASE_HG, 1);
+        l.multiple_scattering = series ? OVERCAST_MS_TWO_STREAM_SERIES : OVERCAST_MS_TWO_STREAM;
+        l.ambient_sky[0] = l.ambient_sky[1] = l.ambient_sky[2] = 0.1;
+        l.ground_albedo = 0.3;
+        CHECK_EQ_INT(overcast_set_lighting(sky, &l), OVERCAST_OK);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) {
+                float c[4];
+                double mu_v, mu_s, u;
+                render_centre(sky, rgba, slab_pitches[i], slab_suns[j], c, &mu_v, &mu_s, &u);
+                double expect = slab_two_stream(series, 0.01, 200.0, mu_v, mu_s, u, 0.5, 0.1, 0.3);
+                double e = fabs(c[0] - expect) / expect;
+                printf("%s view %2.0f deg, sun %2.0f deg: L %.6f (twin %.6f, %+.2f%%)\n",
+                       series ? "two-stream series" : "two-stream       ", slab_pitches[i], slab_suns[j],
+                       c[0], expect, 100.0 * (c[0] - expect) / expect);
+                worst[series] = fmax(worst[series], e);
+            }
+    }
+    printf("slab: worst relative error two-stream %.3g, with the series %.3g\n", worst[0],
+           worst[1]);
+    CHECK_NEAR(worst[0], 0.0, 0.01);
+    CHECK_NEAR(worst[1], 0.0, 0.01);
     free(rgba);
 }
 
@@ -420,6 +488,7 @@ int main(void)
                      OVERCAST_INVALID_ARGUMENT);
         test_bad_lighting(sky);
         test_slab(sky);
+        test_slab_two_stream(sky);
         test_host_depth(sky);
         test_no_nan(sky);
         test_render_state(sky);

@@ -637,6 +637,20 @@ typedef enum overcast_phase {
                                        lobe_weight: a hand-set blend (the seed's code) */
 } overcast_phase;
 
+/* How light that has scattered more than once is found (README "Multiple scattering").
+ * 0 is the preset's choice. */
+typedef enum overcast_multiple_scattering {
+    OVERCAST_MS_DEFAULT = 0,
+    OVERCAST_MS_OCTAVES,            /* the seed's: Wrenninge's octave sum of the sunlight plus
+                                       a height-fraction ambient of sky and ground light */
+    OVERCAST_MS_TWO_STREAM,         /* each sample in a local plane-parallel slab: the
+                                       delta-Eddington two-stream field of sun, sky and ground
+                                       (exact depths in uniform layers, estimated in shaped
+                                       clouds), the forward peak's sunlight along the sun */
+    OVERCAST_MS_TWO_STREAM_SERIES   /* the same with the forward-scattered sunlight spread
+                                       around the sun order by order (the presets' choice) */
+} overcast_multiple_scattering;
+
 /* Which fields of an overcast_lighting were set on purpose where 0 is a real value: a field
  * whose flag is in `given` is used as it is, 0 included (g = 0, no ambient light, a black
  * ground); a zero field without its flag takes the preset's value. */
@@ -665,6 +679,9 @@ typedef struct overcast_lighting {
     double lobe_weight;             /* weight of the second lobe, 0..1; default 0.25 */
     double draine_alpha;            /* HG_DRAINE: Draine's alpha, 0..100; default 27.113694
                                        (the d = 20 um fit) */
+    overcast_multiple_scattering multiple_scattering; /* default TWO_STREAM_SERIES (the
+                                       seed preset: OCTAVES); the octave and ambient fields
+                                       below act only under OCTAVES */
     int octaves;                    /* Wrenninge octaves N, 1..16; default 8 */
     double octave_extinction;       /* a in [0, 1]; default 0.5 (a <= b keeps energy; not
                                        enforced: one of the seed's presets has a > b) */
@@ -684,7 +701,10 @@ typedef struct overcast_lighting {
                                        grows linearly with distance), 100..1e8 m; default
                                        8 km; 1e8 is uniform steps */
     int light_steps;                /* samples toward the sun, 1..64; default 6 */
-    double light_step_m;            /* first light step, metres, 1..10000; default 40 */
+    double light_step_m;            /* first light step, metres, 1..10000; default 40;
+                                       growing steps (growth > 1) are lengthened where they
+                                       would end inside the shaped layers (a low sun); fixed
+                                       ones (growth 1, the seed preset's) stay as set */
     double light_step_growth;       /* each light step is this times the one before, 1..4;
                                        default 2 */
     double max_distance_m;          /* march no farther; default 300 km. Overcast also stops

@@ -21,8 +21,12 @@
 // in a row return to the cheap march. The march ends at the planet's surface, at the host's
 // depth, at `march.x`, or once T < 0.005 (early exit, which then sets T = 0).
 // Light: per sample with cloud, `march.z` samples toward the sun of lengths l0 g^k (g the
-// growth, 2 by default) give tau; uniform layers add theirs in closed form (extinction times
-// the sun ray's length in the shell), so the slab's answer is exact. (Mesa llvmpipe ends a
+// growth, 2 by default) give tau; l0 is lengthened where the steps would end inside the
+// shaped layers, so a low sun's long way through them is always crossed (a tau cut short
+// over-lights the cloud: at sunset 7x in single scattering; the local-slab models' beam falls
+// as exp(-(1 - w g^2) tau), slower still); fixed steps (growth 1, the seed preset's
+// 10 x 19.6 m) stay as set. Uniform layers add theirs in closed form (extinction times the sun ray's length
+// in the shell), so the slab's answer is exact. (Mesa llvmpipe ends a
 // loop after 65535 iterations of its nested loops; in real use the march stays far below.)
 // Hillaire's step formula is exact for any dt through a homogeneous piece, so the variable
 // steps cost accuracy only where the density varies inside a step.
@@ -114,11 +118,35 @@ float uniform_depth_to_sun(vec3 o)
     return tau;
 }
 
+// How far the sun ray from offset o runs before it leaves the top of the highest shaped
+// layer (0 where there is none, or the ray starts above it).
+float shaped_reach(vec3 o)
+{
+    float top = -1e30;
+    for (int i = 0; i < ovc_layer_count; i++)
+        if (ovc_layer[i].uniform_slab == 0)
+            top = max(top, ovc_layer[i].top_m);
+    vec2 foot;
+    float a = cloud_altitude(o, foot), r = ovc_frame.planet_radius_m;
+    if (top < a)
+        return 0.0;
+    vec3 q = ovc_frame.camera_anchor_m + o;
+    vec3 up = normalize(vec3(q.xy, q.z + r));
+    vec2 tt = ray_sphere(ovc_render.sun_dir, up, a - top, r + top);
+    return ray_sphere_hit(tt) ? max(tt.y, 0.0) : 0.0;
+}
+
 float optical_depth_to_sun(vec3 o, float jitter)
 {
     vec3 l = ovc_render.sun_dir;
     float tau = uniform_depth_to_sun(o), s = 0.0, step_len = ovc_render.light_step_m;
     int n = ovc_render.light_steps;
+    // The steps reach out of the shaped layers: where l0 (g^n - 1) / (g - 1) falls short of
+    // the way out (a low sun), every step is lengthened alike.
+    float g = ovc_render.light_step_growth;
+    float span = g > 1.0001 ? (pow(g, float(n)) - 1.0) / (g - 1.0) : float(n);
+    if (ovc_render.light_reach != 0) // growing steps; fixed ones (the seed's) stay as set
+        step_len = max(step_len, shaped_reach(o) / span);
     for (int k = 0; k < OVC_MAX_LIGHT_STEPS; k++) {
         if (k >= n)
             break;
@@ -128,6 +156,22 @@ float optical_depth_to_sun(vec3 o, float jitter)
         tau += sigma_t * step_len;
         s += step_len;
         step_len *= ovc_render.light_step_growth;
+    }
+    return tau;
+}
+
+// The optical depth from offset o straight down (-up) over `drop` metres to its layer's
+// base, from OVC_BELOW_SAMPLES samples of the base shape (no detail erosion) at the midpoints
+// of equal pieces: the local slab's depth below a sample in a shaped cloud.
+const int OVC_BELOW_SAMPLES = 3;
+float depth_below(vec3 o, vec3 up, float drop)
+{
+    float piece = drop / float(OVC_BELOW_SAMPLES), tau = 0.0;
+    for (int k = 0; k < OVC_BELOW_SAMPLES; k++) {
+        int layer;
+        float sigma_t;
+        cloud_density_at(o - (float(k) + 0.5) * piece * up, true, false, layer, sigma_t);
+        tau += sigma_t * piece;
     }
     return tau;
 }
@@ -207,7 +251,30 @@ void main()
             }
             empty = 0;
             float tau = ovc_render.sun_visible != 0 ? optical_depth_to_sun(o, light_jitter) : 1e4;
-            vec3 source = ovc_layer[layer].albedo * sigma_t * (sun_octaves(u, tau) + ambient_light(f));
+            vec3 light;
+            if (ovc_render.ms_model == OVC_MS_OCTAVES) {
+                light = sun_octaves(u, tau) + ambient_light(f);
+            } else {
+                // The local slab (multiple.glsl): the sample's up, and its depths above and
+                // below, exact in uniform layers.
+                vec3 q = ovc_frame.camera_anchor_m + o;
+                vec3 up_s = normalize(vec3(q.xy, q.z + r));
+                float mu0 = dot(ovc_render.sun_dir, up_s);
+                vec2 foot;
+                float alt = cloud_altitude(o, foot);
+                float drop = max(alt - ovc_layer[layer].base_m, 0.0);
+                float below = sigma_t * drop;
+                if (ovc_layer[layer].uniform_slab == 0)
+                    below = depth_below(o, up_s, drop);
+                float above = ovc_layer[layer].uniform_slab != 0
+                                  ? sigma_t * max(ovc_layer[layer].top_m - alt, 0.0)
+                                  : min(tau, 1e3) * max(mu0, 0.2);
+                float cover = ovc_layer[layer].uniform_slab != 0
+                                  ? 1.0 : clamp(ovc_layer[layer].coverage, 0.0, 1.0);
+                light = ms_light(u, -dot(d, up_s), mu0, tau, above, below,
+                                 ovc_layer[layer].albedo, cover);
+            }
+            vec3 source = ovc_layer[layer].albedo * sigma_t * light;
             vec3 step_light = vec3(step_scattering(source.r, sigma_t, dt),
                                    step_scattering(source.g, sigma_t, dt),
                                    step_scattering(source.b, sigma_t, dt));

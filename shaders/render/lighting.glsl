@@ -25,7 +25,7 @@ layout(std140, binding = OVC_UBO_RENDER) uniform OvcRender {
     vec3 sun_irradiance;       // linear RGB
     float ground_albedo;
     vec3 ambient_sky;          // linear RGB sky radiance
-    float pad0;
+    float phase_g;             // the phase function's mean cosine (multiple.glsl)
     vec4 phase_params;         // JD: (g_hg, g_d, alpha, w); HG kinds: (g, g2, lobe weight, 0)
     float octave_a;            // Wrenninge's a (extinction), b (contribution), c (eccentricity)
     float octave_b;
@@ -47,8 +47,9 @@ layout(std140, binding = OVC_UBO_RENDER) uniform OvcRender {
     int taa_window;            // N (the TAA window; 1 without TAA)
     vec2 taa_noise_phase;      // this frame's shifts of the blue noise, primary and light march
                                // (R2 sequence, formed in double on the CPU)
-    float pad1;
-    float pad2;
+    int ms_model;              // OVC_MS_*: octaves, two-stream, two-stream with the series
+    int light_reach;           // 1: light steps lengthened to leave the shaped layers
+                               // (growing steps; fixed ones stay as set)
 } ovc_render;
 
 vec4 octave_params()
@@ -77,3 +78,5 @@ vec3 ambient_light(float f)
                   (1.0 / OVC_PI) * (1.0 - f) * 0.5;
     return sky + ground;
 }
+
+#include "render/multiple.glsl"

@@ -11,6 +11,8 @@
 //     5  the same, .y: t_far                                                        m
 //        (a miss gives -1 for code 4 and -2 for code 5: OVC_RAY_MISS, t_far < t_near)
 //     6  octave_sum(u = args.x, tau = args.y, u_kind, u_jd as the phase parameters, u_octaves)
+//     7  two_stream(w = args.x, g = args.y, mu0 = args.z, t = args.w, tau* = u_octaves.x,
+//        ground = u_octaves.y, cover = u_octaves.w)[int(u_octaves.z)]   per unit E or L_sky
 //
 // Bindings (tests/support/kernels.h): OVC_TEST_SSBO_IN arguments (vec4 each),
 // OVC_TEST_SSBO_OUT results (float each), OVC_TEST_SSBO_IN2 second arguments (vec4 each), read only by codes 4 and 5, so callers of codes 0-3 bind nothing there
@@ -21,6 +23,7 @@
 #include "tests/interface.glsl"
 #include "render/integration.glsl"
 #include "lib/ray_sphere.glsl"
+#include "render/two_stream.glsl"
 
 layout(local_size_x = OVC_TEST_GROUP) in;
 
@@ -56,5 +59,7 @@ void main()
     }
     else if (u_function == 6)
         r = octave_sum(a.x, a.y, u_kind, u_jd, u_octaves);
+    else if (u_function == 7)
+        r = two_stream(a.x, a.y, a.z, a.w, u_octaves.x, u_octaves.y, u_octaves.w)[int(u_octaves.z)];
     results[i] = r;
 }

@@ -57,4 +57,19 @@ double ovc_sample_draine(double g, double alpha, double xi);
  * (S - S exp(-sigma_t dt)) / sigma_t, with its limit S dt as sigma_t -> 0. */
 double ovc_step_scattering(double s, double sigma_t, double dt);
 
+/* The delta-Eddington two-stream field of a plane-parallel slab (shaders/render/two_stream.glsl,
+ * equations in multiple.glsl): at depth t of a slab of optical thickness depth_total, scaled
+ * albedo w and asymmetry g, sun at cosine mu0 > 0, Lambertian ground albedo `ground` below, of
+ * which the fraction `cover` lies under the cloud (the rest is lit by the open sun and sky):
+ * out = (I0, I1) per unit sun irradiance, then (I0, I1) per unit sky radiance at the top. */
+void ovc_two_stream(double w, double g, double mu0, double t, double depth_total, double ground,
+                    double cover, double out[4]);
+
+/* The local-slab light of shaders/render/multiple.glsl ms_light for a lit sample, per unit
+ * scattering coefficient, sun irradiance 1 and sky radiance `sky`: series 1 is
+ * TWO_STREAM_SERIES, 0 TWO_STREAM; g the phase function's mean cosine, phase_u its value at u. */
+double ovc_ms_light(int series, double u, double mu_s, double mu0, double tau_sun, double above,
+                    double below, double w, double g, double phase_u, double ground, double cover,
+                    double sky);
+
 #endif

@@ -69,6 +69,11 @@
 #define OVC_PHASE_HG 1
 #define OVC_PHASE_TWO_LOBE_HG 2
 #define OVC_PHASE_HG_DRAINE 3        /* Jendersie-d'Eon and the hand-set HG + Draine blend */
+/* Multiple-scattering models of render/multiple.glsl: the values of
+ * overcast_multiple_scattering (checked in C). */
+#define OVC_MS_OCTAVES 1
+#define OVC_MS_TWO_STREAM 2
+#define OVC_MS_TWO_STREAM_SERIES 3
 /* TAA modes: the values of overcast_taa_mode (checked in C). */
 #define OVC_TAA_UNIFIED 1
 #define OVC_TAA_SLIDING_WINDOW 2

@@ -24,4 +24,10 @@ typedef struct ovc_jd_params {
  * continuously, and cloud droplets are 5-50 um. */
 ovc_jd_params ovc_jd_fit(double diameter_um);
 
+/* The mean cosine (asymmetry) of phase kind `kind` (interface.h OVC_PHASE_*) with the
+ * parameters render/phase.glsl's phase_kind takes: 0, g, (1 - w) g + w g2, or the HG +
+ * Draine blend's (1 - w) g_hg + w g_d (1 + alpha (3 + 2 g_d^2) / 5) / (1 + alpha (1 + 2 g_d^2)
+ * / 3) (Draine 2003, eq. 6). The multiple-scattering model's g (render/multiple.glsl). */
+double ovc_phase_mean_cosine(int kind, const float params[4]);
+
 #endif

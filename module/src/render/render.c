@@ -11,12 +11,12 @@
 #include <string.h>
 
 /* The quality presets' march, light and phase knobs (README "Presets"; chosen from the
- * benchmark's error-against-time chart). Octave contribution b = 0.65: against the path
- * tracer at b = 0.5 / 0.65 / 0.8 the renderer's mean luminance was 0.49 / 0.85 / 0.96 of
- * the truth for cumulus at noon, 0.86 / 1.2 / 2.0 at sunset, 0.26 / 0.38 / 0.68 under a
- * stratus deck and 1.5 / 1.9 / 2.9 for a backlit cumulonimbus: 0.65 has the smallest mean
- * |log ratio| (0.49; 0.5 had 0.65). The scene's own inputs (sun, ambient, ground) are
- * not part of a preset. `seed` is the seed's public code (REFERENCE.md section 10): fixed
+ * benchmark's error-against-time chart). Multiple scattering: the local-slab two-stream
+ * model with the forward series (render/multiple.glsl), which the slabs and the scenes of
+ * the benchmark prefer to the octave sum (README "Ground truth"); nothing in it is fitted.
+ * The octave knobs (a 0.5, b 0.65, c 0.5) act only under OVERCAST_MS_OCTAVES; b = 0.65 was
+ * fitted to the tracer before its repair (README "Presets"). The scene's own inputs (sun,
+ * ambient, ground) are not part of a preset. `seed` is the seed's public code (REFERENCE.md section 10): fixed
  * 50 m steps (36 across our 1800 m cumulus; no growth), at most 50 km, 10 light steps of
  * 19.6 m, octaves a 0.59, b 0.84, c 1, HG 0.59 blended with Draine 0.69 (alpha 27.11) at
  * Draine weight 1 - 0.943. */
@@ -25,6 +25,7 @@ typedef struct ovc_preset {
     double step_growth_m, max_distance_m;
     int light_steps;
     double light_step_m, light_step_growth;
+    overcast_multiple_scattering ms;
     int octaves;
     double a, b, c;
     overcast_phase phase;
@@ -33,13 +34,13 @@ typedef struct ovc_preset {
 } ovc_preset;
 
 static const ovc_preset presets[4] = {
-    /* low */ {48, 6000.0, 300000.0, 4, 60.0, 2.0, 4, 0.5, 0.65, 0.5,
+    /* low */ {48, 6000.0, 300000.0, 4, 60.0, 2.0, OVERCAST_MS_TWO_STREAM_SERIES, 4, 0.5, 0.65, 0.5,
                OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5},
-    /* balanced */ {96, 8000.0, 300000.0, 6, 40.0, 2.0, 8, 0.5, 0.65, 0.5,
+    /* balanced */ {96, 8000.0, 300000.0, 8, 30.0, 1.6, OVERCAST_MS_TWO_STREAM_SERIES, 8, 0.5, 0.65, 0.5,
                     OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5},
-    /* high */ {192, 16000.0, 300000.0, 8, 30.0, 1.7, 8, 0.5, 0.65, 0.5,
+    /* high */ {192, 16000.0, 300000.0, 12, 20.0, 1.5, OVERCAST_MS_TWO_STREAM_SERIES, 8, 0.5, 0.65, 0.5,
                 OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 1.0},
-    /* seed */ {36, 1e8, 50000.0, 10, 19.6, 1.0, 8, 0.59, 0.84, 1.0, OVERCAST_PHASE_HG_DRAINE,
+    /* seed */ {36, 1e8, 50000.0, 10, 19.6, 1.0, OVERCAST_MS_OCTAVES, 8, 0.59, 0.84, 1.0, OVERCAST_PHASE_HG_DRAINE,
                 0.59, 0.69, 0.057, 27.11369, 1.0},
 };
 
@@ -76,9 +77,16 @@ overcast_status ovc_lighting_resolve(overcast_quality quality, const overcast_li
     if ((int)l.phase < OVERCAST_PHASE_DEFAULT || (int)l.phase > OVERCAST_PHASE_HG_DRAINE)
         return ovc_message_set(msg, OVERCAST_INVALID_ARGUMENT,
                                "lighting.phase = %d: not an overcast_phase", (int)l.phase);
+    if ((int)l.multiple_scattering < OVERCAST_MS_DEFAULT ||
+        (int)l.multiple_scattering > OVERCAST_MS_TWO_STREAM_SERIES)
+        return ovc_message_set(msg, OVERCAST_INVALID_ARGUMENT,
+                               "lighting.multiple_scattering = %d: not an "
+                               "overcast_multiple_scattering", (int)l.multiple_scattering);
     const ovc_preset *p = preset_of(quality);
     if (l.phase == OVERCAST_PHASE_DEFAULT)
         l.phase = p->phase;
+    if (l.multiple_scattering == OVERCAST_MS_DEFAULT)
+        l.multiple_scattering = p->ms;
 #define DEFAULT(field, value) if (l.field == 0) l.field = (value)
 #define DEFAULT_UNLESS_GIVEN(bit, field, value) if (!GIVEN(bit, l.field)) l.field = (value)
     DEFAULT(droplet_diameter_um, 20.0);
@@ -264,6 +272,13 @@ void ovc_render_block_fill(const ovc_render *r, const ovc_frame *f,
         out->phase_params[1] = (float)l->g2;
         out->phase_params[2] = (float)l->lobe_weight;
     }
+    out->phase_g = (float)ovc_phase_mean_cosine(out->phase_kind, out->phase_params);
+    out->ms_model = l->multiple_scattering == OVERCAST_MS_OCTAVES     ? OVC_MS_OCTAVES
+                  : l->multiple_scattering == OVERCAST_MS_TWO_STREAM ? OVC_MS_TWO_STREAM
+                                                                      : OVC_MS_TWO_STREAM_SERIES;
+    /* Growing light steps reach out of the shaped layers; fixed ones (growth 1, the seed
+     * preset's 10 x 19.6 m) stay as set. */
+    out->light_reach = l->light_step_growth > 1.0 ? 1 : 0;
     out->octave_a = (float)l->octave_extinction;
     out->octave_b = (float)l->octave_contribution;
     out->octave_c = (float)l->octave_eccentricity;

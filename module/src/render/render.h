@@ -16,7 +16,7 @@ typedef struct ovc_render_block {
     vec3 sun_irradiance;        /* linear RGB */
     float ground_albedo;
     vec3 ambient_sky;           /* linear RGB sky radiance */
-    float pad0;
+    float phase_g;              /* the phase function's mean cosine (multiple.glsl) */
     vec4 phase_params;          /* the phase kind's parameters (lighting.glsl) */
     float octave_a, octave_b, octave_c;
     int32_t octave_count;
@@ -33,7 +33,8 @@ typedef struct ovc_render_block {
     float taa_rooks[2];         /* this frame's N-rooks offset */
     int32_t taa_segment, taa_window;
     float taa_noise_phase[2];   /* the blue noise's shifts, primary and light march */
-    float pad1, pad2;
+    int32_t ms_model;           /* OVC_MS_* */
+    int32_t light_reach;        /* 1: light steps lengthened to leave the shaped layers */
 } ovc_render_block;
 
 _Static_assert(offsetof(ovc_render_block, phase_params) == 48, "std140 OvcRender");
