@@ -44,6 +44,15 @@ typedef struct overcast_truth_image {
 overcast_status overcast_truth_render(overcast_sky *sky, const overcast_view *view, int samples,
                                       uint32_t seed, overcast_truth_image *out);
 
+/* overcast_truth_render with the paths ended after `max_order` scattering events (0: never,
+ * the truth): 1 leaves the single-scattered light alone (the sun's next event at the first
+ * collision, or at the first ground bounce), for decomposing an error into single and
+ * multiple scattering. A truncated trace is no truth; the benchmark's --decompose uses it.
+ * Returns what overcast_truth_render does, and OVERCAST_INVALID_ARGUMENT for max_order < 0. */
+overcast_status overcast_truth_render_orders(overcast_sky *sky, const overcast_view *view,
+                                             int samples, uint32_t seed, int max_order,
+                                             overcast_truth_image *out);
+
 /* Frees an image (with the sky's allocator) and zeroes it. */
 void overcast_truth_release(overcast_sky *sky, overcast_truth_image *image);
 

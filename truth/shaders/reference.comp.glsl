@@ -24,7 +24,8 @@
 //   event to the sun (E_sun mu_sun rho_g / pi x T_sun) and a cosine-sampled direction up;
 //   Russian roulette from bounce 8 on (survival = the weight's luminance, at most 1) and on
 //   ratio-tracked transmittances below 1/20 (survival T / (1/20)): unbiased, with no cap on
-//   bounces or collisions.
+//   bounces or collisions (u_max_order > 0 ends paths after that many scattering events: a
+//   decomposition aid, overcast_truth_render_orders, never the truth).
 //   The eye ray's own escape adds nothing: the host's background is seen through T.
 // Delta-scaling of the Jendersie-d'Eon phase's near-delta HG lobe (delta_fraction below).
 // Transmittance of the eye ray by ratio tracking to the same end (ground or max distance).
@@ -61,6 +62,7 @@ layout(std430, binding = OVC_TRUTH_SSBO_ACTIVE) buffer Busy { uint busy_pixels; 
 uniform ivec2 u_size;       // pixels
 uniform int u_samples;      // paths per pixel in all
 uniform uint u_seed;
+uniform int u_max_order;    // scattering events a path may have (0: no limit, the truth)
 
 const uint OVC_START = 0u;  // the next sample begins
 const uint OVC_EYE = 1u;    // ratio tracking of the eye ray (its transmittance)
@@ -166,6 +168,8 @@ bool begin_shadow(vec3 l, vec3 contribution)
 // flight in the direction sampled there. False when the path ends.
 bool continue_path(inout uint rng)
 {
+    if (u_max_order > 0 && P.state.z + 1u >= uint(u_max_order))
+        return false; // a truncated trace (overcast_truth_render_orders): no more orders
     if (P.state.z >= 8u) {
         float survive = min(dot(P.weight.rgb, vec3(0.2126, 0.7152, 0.0722)), 1.0);
         if (rng_next(rng) >= survive)

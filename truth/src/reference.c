@@ -18,12 +18,22 @@ extern const ovc_shader_table ovc_truth_shaders;
 overcast_status overcast_truth_render(overcast_sky *sky, const overcast_view *view, int samples,
                                       uint32_t seed, overcast_truth_image *out)
 {
+    return overcast_truth_render_orders(sky, view, samples, seed, 0, out);
+}
+
+overcast_status overcast_truth_render_orders(overcast_sky *sky, const overcast_view *view,
+                                             int samples, uint32_t seed, int max_order,
+                                             overcast_truth_image *out)
+{
     if (!sky || !out)
         return OVERCAST_INVALID_ARGUMENT;
     memset(out, 0, sizeof *out);
     if (samples < 1 || samples > 1 << 20)
         return ovc_fail(&sky->core, OVERCAST_INVALID_ARGUMENT, "overcast_truth_render: samples "
                         "= %d: must be 1..%d", samples, 1 << 20);
+    if (max_order < 0)
+        return ovc_fail(&sky->core, OVERCAST_INVALID_ARGUMENT, "overcast_truth_render: "
+                        "max_order = %d: must be 0 (all orders) or more", max_order);
     ovc_frame f;
     overcast_status s = ovc_sky_frame(sky, view, "overcast_truth_render", &f);
     if (s != OVERCAST_OK)
@@ -78,6 +88,7 @@ overcast_status overcast_truth_render(overcast_sky *sky, const overcast_view *vi
         glUniform2i(glGetUniformLocation(program, "u_size"), w, h);
         glUniform1ui(glGetUniformLocation(program, "u_seed"), seed);
         glUniform1i(glGetUniformLocation(program, "u_samples"), samples);
+        glUniform1i(glGetUniformLocation(program, "u_max_order"), max_order);
         /* Dispatch until no pixel has work left. The cap only guards against a hang (a path
          * that never ends would be a bug): 256 dispatches of OVC_TRUTH_STEPS collisions per
          * sample is hundreds of times what a walk through a tau-50 deck takes. A pixel still
