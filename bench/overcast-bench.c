@@ -1,14 +1,17 @@
 /*
  * overcast-bench - speed against accuracy. For each standard scene it renders a path-traced
  * reference (shaders/reference.comp.glsl), then every real-time setting (the presets, and
- * one knob at a time swept from BALANCED: primary steps, light steps, octaves, phase
+ * one knob at a time swept from BALANCED: primary steps, light steps, octaves (under the
+ * seed's octave model), the multiple-scattering model, phase
  * function, TAA window, render scale), timing each frame on the GPU (GL_TIME_ELAPSED
  * queries) and on the wall clock (glFinish), and measuring the converged result's error
  * against the reference. Writes results.csv, a gnuplot script and its chart (PNG and SVG):
  * error against time per scene, the Pareto front drawn, every preset labelled.
  * With --stability it renders the stress scenes instead (stability.csv). With --slabs it
  * renders the uniform-slab cases of tests/test_truth_slab.c with the presets and the tracer
- * (slabs.csv): how far the real-time light is from the truth from thin to thick.
+ * (slabs.csv): how far the real-time light is from the truth from thin to thick. With
+ * --decompose it splits each scene's light into single and multiple scattering, sky and
+ * ground, for the reference and the renderer (decompose.csv).
  *
  * Errors (README "Ground truth"): with L the luminance of the clouds' radiance, T the eye
  * ray's transmittance, means over the image's pixels:
@@ -16,8 +19,15 @@
  *   transmittance error       mean |T - T_ref|
  *   log-luminance RMSE        sqrt(mean (ln(L + e) - ln(L_ref + e))^2), e = max(0.01 mean
  *                             L_ref, 1e-4)
- * all over the pixels farther than 2 deg from the sun (the reference delta-scales the phase's
- * 0.3 deg forward lobe, so right around the sun it is not the truth; README "Ground truth"),
+ * all over the pixels farther than OVC_SUN_CONE_DEG = 10 deg from the sun: the reference
+ * delta-scales the Jendersie-d'Eon phase's narrow forward lobe, which is 0.94 of the phase
+ * function at 2 deg from the sun, 0.51 at 5 and 0.13 at 10 (README "Ground truth"), so the
+ * reference's single-scattered light inside the cone is not the truth; outside it the lobe's
+ * share, and so the reference's error, is at most 13 % of the single scattering there (and
+ * 1.5 % at 45 deg). The cone also keeps out the renderer's cloud texels (2.5 deg at 48x27 and
+ * half resolution) whose jittered rays reach the lobe,
+ *   luminance ratio           mean L / mean L_ref: the bias of the light alone (the first
+ *                             metric also counts edges misplaced by resolution)
  *   reference noise           mean (sqrt(2 / pi) sigma_ref) / mean L_ref: what the first
  *                             metric would read for a perfect renderer (the mean absolute
  *                             value of the reference's own noise); results within twice it
@@ -103,6 +113,8 @@ typedef struct config {
 
 typedef struct result {
     double gpu_ms, wall_ms, rel_error, t_error, log_rmse, noise;
+    double lum_ratio;           /* mean L / mean L_ref: the lighting's bias, without the
+                                   edges' misplacement that the first metric also counts */
     int invalid;
     bool pareto;
 } result;
@@ -110,7 +122,10 @@ typedef struct result {
 typedef struct options {
     const char *out;
     int width, height, samples;
-    bool quick, stability, slabs;
+    bool quick, stability, slabs, decompose;
+    const char *reference;      /* --reference: the slabs' tracer values from this CSV */
+    const char *cache;          /* --reference-cache: traced scene references kept here */
+    const char *only;           /* --scene: this scene alone */
 } options;
 
 static int make_configs(config *c, bool quick)
@@ -139,13 +154,23 @@ static int make_configs(config *c, bool quick)
     }
     const int steps[4] = {24, 48, 192, 384};
     const int light[4] = {2, 4, 10, 16};
-    const int octaves[3] = {1, 2, 4};
+    const int octaves[4] = {1, 2, 4, 8}; /* under the seed's octave model */
     const double scales[2] = {0.25, 1.0};
     SWEEP("steps", steps, steps, 4, "%d")
     SWEEP("light_steps", light_steps, light, 4, "%d")
-    SWEEP("octaves", octaves, octaves, 3, "%d")
+    SWEEP("octaves", octaves, octaves, 4, "%d")
+    for (int i = n - 4; i < n; i++)
+        c[i].lighting.multiple_scattering = OVERCAST_MS_OCTAVES;
     SWEEP("render_scale", render_scale, scales, 2, "%.2f")
 #undef SWEEP
+    /* The multiple-scattering candidates besides the preset's (octaves: the sweep above). */
+    memset(&c[n], 0, sizeof c[n]);
+    c[n].knob = "multiple_scattering";
+    c[n].quality = OVERCAST_QUALITY_BALANCED;
+    c[n].window = 8;
+    c[n].lighting.multiple_scattering = OVERCAST_MS_TWO_STREAM;
+    snprintf(c[n].name, sizeof c[n].name, "ms=two-stream");
+    n++;
     const overcast_phase phases[3] = {OVERCAST_PHASE_ISOTROPIC, OVERCAST_PHASE_HG,
                                       OVERCAST_PHASE_TWO_LOBE_HG};
     const char *phase_names[3] = {"isotropic", "hg", "two-lobe"};
@@ -221,7 +246,11 @@ static void read_result(overcast_sky *sky, int width, int height, float *out)
     free(px);
 }
 
-/* Marks the pixels of view v within 2 deg of the sun (mask[i] = 0 there, 1 elsewhere). */
+/* The metrics leave out the pixels within this angle of the sun (the header says why). */
+#define OVC_SUN_CONE_DEG 10.0
+
+/* Marks the pixels of view v within OVC_SUN_CONE_DEG of the sun (mask[i] = 0 there, 1
+ * elsewhere). */
 static int sun_mask(const overcast_sky *sky, const overcast_view *v, unsigned char *mask)
 {
     double az = 0.0, el = 0.0, origin[3], local[9], sun[3] = {0.0, 0.0, 0.0};
@@ -239,7 +268,7 @@ static int sun_mask(const overcast_sky *sky, const overcast_view *v, unsigned ch
             double d[3] = {0.0, 0.0, 0.0};
             overcast_view_pixel_direction(v, x + 0.5, y + 0.5, d, NULL);
             double cosine = d[0] * sun[0] + d[1] * sun[1] + d[2] * sun[2];
-            mask[y * v->viewport[2] + x] = cosine < cos(2.0 * DEG);
+            mask[y * v->viewport[2] + x] = cosine < cos(OVC_SUN_CONE_DEG * DEG);
             kept += mask[y * v->viewport[2] + x];
         }
     return kept;
@@ -262,6 +291,7 @@ static void measure(const overcast_truth_image *ref, const unsigned char *mask, 
     /* e: 1 % of the mean, and at least 1e-4 (a dark image's log error would otherwise read
      * its last float bits). */
     double e = fmax(0.01 * mean_ref, 1e-4), abs_err = 0.0, t_err = 0.0, log_sq = 0.0;
+    double mean_img = 0.0;
     r->invalid = 0;
     for (int i = 0; i < ref->width * ref->height; i++) {
         for (int c = 0; c < 4; c++)
@@ -270,6 +300,7 @@ static void measure(const overcast_truth_image *ref, const unsigned char *mask, 
             continue;
         double l = luminance(img + 4 * i), lr = luminance(ref->rgbt + 4 * i);
         abs_err += fabs(l - lr) / n;
+        mean_img += l / n;
         t_err += fabs(img[4 * i + 3] - ref->rgbt[4 * i + 3]) / n;
         log_sq += pow(log(fmax(l, 0.0) + e) - log(fmax(lr, 0.0) + e), 2.0) / n;
     }
@@ -278,6 +309,7 @@ static void measure(const overcast_truth_image *ref, const unsigned char *mask, 
     r->t_error = t_err;
     r->log_rmse = sqrt(log_sq);
     r->noise = noise / scale;
+    r->lum_ratio = mean_img / scale;
 }
 
 /* Renders config c of a scene: the TAA window's frames (a still view converges), timing each. */
@@ -424,32 +456,90 @@ static double slab_render(overcast_sky *sky, const overcast_view *v, overcast_qu
     return sum / n;
 }
 
-/* tests/test_truth_slab.c's slab below the camera: 1000 m at 1500 m, albedo 1, sun of
- * irradiance 1 at 45 deg, no sky light, a black ground; each preset's luminance over an 8x8
- * view of 1 deg against the tracer's (256 paths per pixel). */
-static int run_slabs(overcast_sky *sky, const options *o)
+/* Opens o->out/name for writing, or says why not (NULL). */
+static FILE *open_output(const options *o, const char *name)
 {
     char path[1024];
-    snprintf(path, sizeof path, "%s/slabs.csv", o->out);
-    FILE *csv = fopen(path, "w");
-    if (!csv) {
+    snprintf(path, sizeof path, "%s/%s", o->out, name);
+    FILE *f = fopen(path, "w");
+    if (!f)
         fprintf(stderr, "overcast-bench: cannot write %s\n", path);
+    return f;
+}
+
+/* A tracer value of an earlier slabs.csv (--reference): case i's mean, error and cut count. */
+typedef struct slab_reference {
+    double mean, se;
+    long cut;
+} slab_reference;
+
+static int read_slab_reference(const char *path, slab_reference *ref, int count)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        fprintf(stderr, "overcast-bench: --reference %s: cannot read it\n", path);
         return 1;
     }
+    char line[1024];
+    int n = 0;
+    if (!fgets(line, sizeof line, f) || strncmp(line, "tau,g,view,reference,", 21) != 0) {
+        fprintf(stderr, "overcast-bench: --reference %s: not a slabs.csv\n", path);
+        fclose(f);
+        return 1;
+    }
+    while (n < count && fgets(line, sizeof line, f)) {
+        char *c = line;
+        for (int comma = 0; comma < 3 && c; comma++) /* past tau, g and the view */
+            c = strchr(c, ',') ? strchr(c, ',') + 1 : NULL;
+        if (!c || sscanf(c, "%lf,%lf,%ld", &ref[n].mean, &ref[n].se, &ref[n].cut) != 3 ||
+            !(ref[n].mean > 0.0)) {
+            fprintf(stderr, "overcast-bench: --reference %s: line %d unreadable\n", path, n + 2);
+            fclose(f);
+            return 1;
+        }
+        n++;
+    }
+    fclose(f);
+    if (n != count) {
+        fprintf(stderr, "overcast-bench: --reference %s: %d cases, expected %d\n", path, n,
+                count);
+        return 1;
+    }
+    return 0;
+}
+
+/* tests/test_truth_slab.c's slab below the camera: 1000 m at 1500 m, albedo 1, sun of
+ * irradiance 1 at 45 deg, no sky light, a black ground; each preset's luminance over an 8x8
+ * view of 1 deg against the tracer's (256 paths per pixel), and `balanced` under each
+ * multiple-scattering model (octaves: the seed's, today's before the two-stream). */
+static int run_slabs(overcast_sky *sky, const options *o)
+{
+    enum { CASES = 24, RENDERS = 6 };
+    slab_reference given[CASES];
+    if (o->reference && read_slab_reference(o->reference, given, CASES) != 0)
+        return 1;
+    FILE *csv = open_output(o, "slabs.csv");
+    if (!csv)
+        return 1;
     fprintf(csv, "tau,g,view,reference,reference_se,paths_cut,low,balanced,high,seed,"
-                 "low_ms,balanced_ms,high_ms,seed_ms\n");
+                 "balanced_octaves,balanced_two_stream,low_ms,balanced_ms,high_ms,seed_ms,"
+                 "balanced_octaves_ms,balanced_two_stream_ms\n");
     const double taus[4] = {2.0, 10.0, 25.0, 50.0}, gs[2] = {0.0, 0.85};
     const struct {
         const char *name;
         double pitch, az;
     } views[3] = {{"zenith", 90.0, 0.0}, {"30 up toward the sun", 30.0, 0.0},
                   {"30 up away from the sun", 30.0, 180.0}};
-    const overcast_quality presets[4] = {OVERCAST_QUALITY_LOW, OVERCAST_QUALITY_BALANCED,
-                                         OVERCAST_QUALITY_HIGH, OVERCAST_QUALITY_SEED};
-    int status = 0;
+    const overcast_quality quality[RENDERS] = {
+        OVERCAST_QUALITY_LOW,  OVERCAST_QUALITY_BALANCED, OVERCAST_QUALITY_HIGH,
+        OVERCAST_QUALITY_SEED, OVERCAST_QUALITY_BALANCED, OVERCAST_QUALITY_BALANCED};
+    const overcast_multiple_scattering model[RENDERS] = {
+        OVERCAST_MS_DEFAULT, OVERCAST_MS_DEFAULT, OVERCAST_MS_DEFAULT,
+        OVERCAST_MS_DEFAULT, OVERCAST_MS_OCTAVES, OVERCAST_MS_TWO_STREAM};
+    int status = 0, index = 0;
     printf("slab (1000 m, albedo 1, sun 45 deg, no sky, black ground): preset / tracer\n");
-    printf("%-5s %-5s %-24s %-18s %7s %9s %7s %7s\n", "tau", "g", "view", "tracer", "low",
-           "balanced", "high", "seed");
+    printf("%-5s %-5s %-24s %-18s %7s %9s %7s %7s %8s %8s\n", "tau", "g", "view", "tracer",
+           "low", "balanced", "high", "seed", "octaves", "2-stream");
     for (int t = 0; t < 4; t++)
         for (int k = 0; k < 2; k++) {
             overcast_layer slab = {OVERCAST_CLOUD_STRATUS, 1.0, 1500.0, 1000.0, 0.0, 0.0,
@@ -469,55 +559,300 @@ static int run_slabs(overcast_sky *sky, const options *o)
                 fclose(csv);
                 return 1;
             }
-            for (int v = 0; v < 3; v++) {
+            for (int v = 0; v < 3; v++, index++) {
                 overcast_view view = support_view_at(47.0, 8.0, 2.0, 180.0 + views[v].az,
                                                      views[v].pitch, 8, 8, 1.0);
-                overcast_set_lighting(sky, &physics); /* the tracer: this physics */
-                overcast_truth_image ref;
-                if (overcast_truth_render(sky, &view, o->samples, 11u + (uint32_t)v, &ref) !=
-                    OVERCAST_OK) {
-                    fprintf(stderr, "overcast-bench: slab reference: %s\n",
-                            overcast_last_error(sky));
-                    status = 1;
-                    continue;
+                double mean = 0.0, se = 0.0;
+                long cut = 0;
+                if (o->reference) {
+                    mean = given[index].mean;
+                    se = given[index].se;
+                    cut = given[index].cut;
+                } else {
+                    overcast_set_lighting(sky, &physics); /* the tracer: this physics */
+                    overcast_truth_image ref;
+                    if (overcast_truth_render(sky, &view, o->samples, 11u + (uint32_t)v, &ref) !=
+                        OVERCAST_OK) {
+                        fprintf(stderr, "overcast-bench: slab reference: %s\n",
+                                overcast_last_error(sky));
+                        status = 1;
+                        continue;
+                    }
+                    double var = 0.0;
+                    int n = ref.width * ref.height;
+                    for (int i = 0; i < n; i++) {
+                        const float *p = ref.rgbt + 4 * i;
+                        mean += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+                        var += (double)ref.std_error[i] * ref.std_error[i];
+                    }
+                    mean /= n;
+                    se = sqrt(var) / n;
+                    cut = ref.paths_cut;
+                    overcast_truth_release(sky, &ref);
                 }
-                double mean = 0.0, var = 0.0;
-                int n = ref.width * ref.height;
-                for (int i = 0; i < n; i++) {
-                    const float *p = ref.rgbt + 4 * i;
-                    mean += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
-                    var += (double)ref.std_error[i] * ref.std_error[i];
-                }
-                mean /= n;
-                double se = sqrt(var) / n;
-                long cut = ref.paths_cut;
-                overcast_truth_release(sky, &ref);
                 if (cut > 0)
                     status = 1;
-                double got[4], ms[4];
-                for (int q = 0; q < 4; q++)
-                    got[q] = slab_render(sky, &view, presets[q], &physics, &ms[q]) / mean;
-                printf("%-5.0f %-5.2f %-24s %.5f +- %.5f %7.3f %9.3f %7.3f %7.3f\n", taus[t],
-                       gs[k], views[v].name, mean, se, got[0], got[1], got[2], got[3]);
-                fprintf(csv, "%.0f,%.2f,%s,%.6f,%.6f,%ld,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f\n",
-                        taus[t], gs[k], views[v].name, mean, se, cut, got[0], got[1], got[2],
-                        got[3], ms[0], ms[1], ms[2], ms[3]);
+                double got[RENDERS], ms[RENDERS];
+                for (int q = 0; q < RENDERS; q++) {
+                    overcast_lighting l = physics;
+                    l.multiple_scattering = model[q];
+                    got[q] = slab_render(sky, &view, quality[q], &l, &ms[q]) / mean;
+                }
+                printf("%-5.0f %-5.2f %-24s %.5f +- %.5f %7.3f %9.3f %7.3f %7.3f %8.3f %8.3f\n",
+                       taus[t], gs[k], views[v].name, mean, se, got[0], got[1], got[2], got[3],
+                       got[4], got[5]);
+                fprintf(csv, "%.0f,%.2f,%s,%.6f,%.6f,%ld", taus[t], gs[k], views[v].name, mean,
+                        se, cut);
+                for (int q = 0; q < RENDERS; q++)
+                    fprintf(csv, ",%.4f", got[q]);
+                for (int q = 0; q < RENDERS; q++)
+                    fprintf(csv, ",%.3f", ms[q]);
+                fputc('\n', csv);
             }
         }
     fclose(csv);
-    printf("overcast-bench: wrote %s\n", path);
+    printf("overcast-bench: wrote %s/slabs.csv\n", o->out);
     return status;
+}
+
+/* --decompose: where each scene's error is. The light is linear in its sources, so the
+ * reference and the renderer are each traced or drawn four times per scene, with the scene's
+ * own lighting and with parts of it switched off:
+ *   full                    sun, sky and ground as the scene has them
+ *   sun                     sun alone (no sky light, a black ground)
+ *   single                  sun alone, single scattering only (the tracer's paths end after
+ *                           one event, overcast_truth_render_orders; the renderer's octave
+ *                           sum with one octave is exactly its single scattering)
+ *   sky                     sky alone (no sun, a black ground)
+ * all with HG 0.85 in place of the scenes' Jendersie-d'Eon phase: the tracer delta-scales
+ * that one's narrow lobe, so its "single scattering" would hold the lobe's forward orders;
+ * HG it traces exactly. Components: single scattering, multiple = sun - single, sky, and
+ * ground = full - sun
+ * - sky (light reflected by the ground, from sun and sky). Each is a mean luminance over the
+ * image (the sun's cone included: decompose.csv's numbers are sums, not the chart's
+ * masked errors). Rows: scene, component, reference, its standard error, the reference's
+ * share of the full light, and balanced (the preset's model) and octaves (the seed's model
+ * with balanced's march) over the reference. */
+typedef struct light_variant {
+    const char *name;
+    bool sun, sky, ground;
+    int max_order;
+} light_variant;
+
+static bool cache_read(const char *dir, const char *name, int w, int h, int samples,
+                       overcast_truth_image *out);
+static void cache_write(const char *dir, const char *name, const overcast_truth_image *img);
+
+/* The mean luminance of a traced variant (kept in --reference-cache as "<scene>-<variant>"). */
+static double truth_mean(overcast_sky *sky, const overcast_view *v, const options *o,
+                         const char *name, int max_order, double *se, bool *ok)
+{
+    overcast_truth_image ref;
+    bool cached = o->cache && cache_read(o->cache, name, v->viewport[2], v->viewport[3],
+                                         o->samples, &ref);
+    if (!cached) {
+        if (overcast_truth_render_orders(sky, v, o->samples, 5u, max_order, &ref) !=
+            OVERCAST_OK) {
+            fprintf(stderr, "overcast-bench: decompose reference: %s\n",
+                    overcast_last_error(sky));
+            *ok = false;
+            return 0.0;
+        }
+        if (o->cache)
+            cache_write(o->cache, name, &ref);
+    }
+    int n = ref.width * ref.height;
+    double mean = 0.0, var = 0.0;
+    for (int i = 0; i < n; i++) {
+        mean += luminance(ref.rgbt + 4 * i) / n;
+        var += (double)ref.std_error[i] * ref.std_error[i];
+    }
+    if (ref.paths_cut > 0)
+        *ok = false;
+    *se = sqrt(var) / n;
+    if (cached) {
+        free(ref.rgbt);
+        free(ref.std_error);
+    } else {
+        overcast_truth_release(sky, &ref);
+    }
+    return mean;
+}
+
+static int run_decompose(overcast_sky *sky, const options *o)
+{
+    FILE *csv = open_output(o, "slabs.csv");
+    if (!csv)
+        return 1;
+    fprintf(csv, "scene,component,reference,reference_se,share,balanced,octaves\n");
+    const light_variant variants[4] = {{"full", true, true, true, 0},
+                                       {"sun", true, false, false, 0},
+                                       {"single", true, false, false, 1},
+                                       {"sky", false, true, false, 0}};
+    int status = 0;
+    printf("decompose (%dx%d, %d paths): component: reference share; balanced, octaves / "
+           "reference\n", o->width, o->height, o->samples);
+    for (int s = 0; s < SCENES; s++) {
+        const scene *sc = &scenes[s];
+        if (o->only && strcmp(o->only, sc->name) != 0)
+            continue;
+        overcast_view v = view_of(sc, o->width, o->height);
+        if (!setup_scene(sky, sc)) {
+            fprintf(stderr, "overcast-bench: scene %s: %s\n", sc->name, overcast_last_error(sky));
+            status = 1;
+            continue;
+        }
+        double ref[4], se[4], bal[4], oct[4];
+        bool ok = true;
+        for (int k = 0; k < 4; k++) {
+            overcast_lighting l;
+            overcast_lighting hg;
+            memset(&hg, 0, sizeof hg);
+            hg.phase = OVERCAST_PHASE_HG;
+            hg.g = 0.85;
+            overcast_resolve_lighting(OVERCAST_QUALITY_BALANCED, &hg, &l, NULL);
+            if (!variants[k].sun)
+                l.sun_irradiance[0] = l.sun_irradiance[1] = l.sun_irradiance[2] = 0.0;
+            if (!variants[k].sky)
+                l.ambient_sky[0] = l.ambient_sky[1] = l.ambient_sky[2] = 0.0;
+            if (!variants[k].ground)
+                l.ground_albedo = 0.0;
+            overcast_set_lighting(sky, &l);
+            char name[128];
+            snprintf(name, sizeof name, "%s-decompose-%s", sc->name, variants[k].name);
+            ref[k] = truth_mean(sky, &v, o, name, variants[k].max_order, &se[k], &ok);
+            /* The renderer: balanced's own march, its model and the seed's octaves; single
+             * scattering is the octave sum's first octave. */
+            overcast_lighting r = l;
+            double ms;
+            if (variants[k].max_order == 1) {
+                r.multiple_scattering = OVERCAST_MS_OCTAVES;
+                r.octaves = 1;
+                bal[k] = oct[k] = slab_render(sky, &v, OVERCAST_QUALITY_BALANCED, &r, &ms);
+            } else {
+                bal[k] = slab_render(sky, &v, OVERCAST_QUALITY_BALANCED, &r, &ms);
+                r.multiple_scattering = OVERCAST_MS_OCTAVES;
+                oct[k] = slab_render(sky, &v, OVERCAST_QUALITY_BALANCED, &r, &ms);
+            }
+        }
+        if (!ok)
+            status = 1;
+        /* single, multiple, sky, ground */
+        const char *names[4] = {"single", "multiple", "sky", "ground"};
+        double parts[3][4] = {
+            {ref[2], ref[1] - ref[2], ref[3], ref[0] - ref[1] - ref[3]},
+            {bal[2], bal[1] - bal[2], bal[3], bal[0] - bal[1] - bal[3]},
+            {oct[2], oct[1] - oct[2], oct[3], oct[0] - oct[1] - oct[3]}};
+        double part_se[4] = {se[2], sqrt(se[1] * se[1] + se[2] * se[2]), se[3],
+                             sqrt(se[0] * se[0] + se[1] * se[1] + se[3] * se[3])};
+        printf("%s (full: reference %.5f +- %.5f, balanced %.3f, octaves %.3f of it)\n",
+               sc->name, ref[0], se[0], bal[0] / ref[0], oct[0] / ref[0]);
+        fprintf(csv, "%s,full,%.6f,%.6f,1.000,%.4f,%.4f\n", sc->name, ref[0], se[0],
+                bal[0] / ref[0], oct[0] / ref[0]);
+        for (int c = 0; c < 4; c++) {
+            double r0 = parts[0][c];
+            double share = ref[0] > 0.0 ? r0 / ref[0] : 0.0;
+            double rb = fabs(r0) > 1e-12 ? parts[1][c] / r0 : 0.0;
+            double ro = fabs(r0) > 1e-12 ? parts[2][c] / r0 : 0.0;
+            printf("  %-9s reference %.5f +- %.5f (%5.1f %%)  balanced %7.3f  octaves %7.3f\n",
+                   names[c], r0, part_se[c], 100.0 * share, rb, ro);
+            fprintf(csv, "%s,%s,%.6f,%.6f,%.4f,%.4f,%.4f\n", sc->name, names[c], r0, part_se[c],
+                    share, rb, ro);
+        }
+        fflush(csv);
+    }
+    fclose(csv);
+    printf("overcast-bench: wrote %s/decompose.csv\n", o->out);
+    return status;
+}
+
+/* --reference-cache: a scene's traced reference kept between runs, so that a change to the
+ * renderer alone is charted in minutes. The file names the scene, size and paths; it knows
+ * nothing of the tracer's code or the scene's definition: empty the folder when either
+ * changes. Images read from it are the bench's own memory (cached = true). */
+static void cache_path(char *path, size_t size, const char *dir, const char *name, int w,
+                       int h, int samples)
+{
+    snprintf(path, size, "%s/%s-%dx%d-%d.ref", dir, name, w, h, samples);
+}
+
+static bool cache_read(const char *dir, const char *name, int w, int h, int samples,
+                       overcast_truth_image *out)
+{
+    char path[1024];
+    cache_path(path, sizeof path, dir, name, w, h, samples);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return false;
+    char magic[8];
+    int dims[3];
+    long counts[2];
+    size_t n = (size_t)w * (size_t)h;
+    memset(out, 0, sizeof *out);
+    bool ok = fread(magic, 1, 8, f) == 8 && memcmp(magic, "OVCREF1", 8) == 0 &&
+              fread(dims, sizeof dims, 1, f) == 1 && dims[0] == w && dims[1] == h &&
+              dims[2] == samples && fread(counts, sizeof counts, 1, f) == 1;
+    if (ok) {
+        out->rgbt = malloc(n * 4 * sizeof(float));
+        out->std_error = malloc(n * sizeof(float));
+        ok = out->rgbt && out->std_error && fread(out->rgbt, sizeof(float), n * 4, f) == n * 4 &&
+             fread(out->std_error, sizeof(float), n, f) == n;
+    }
+    fclose(f);
+    if (!ok) {
+        free(out->rgbt);
+        free(out->std_error);
+        memset(out, 0, sizeof *out);
+        fprintf(stderr, "overcast-bench: %s is no reference of this size: tracing again\n", path);
+        return false;
+    }
+    out->width = w;
+    out->height = h;
+    out->samples = samples;
+    out->paths_cut = counts[0];
+    out->dispatches = counts[1];
+    return true;
+}
+
+static void cache_write(const char *dir, const char *name, const overcast_truth_image *img)
+{
+    char path[1024];
+    cache_path(path, sizeof path, dir, name, img->width, img->height, img->samples);
+    FILE *f = fopen(path, "wb");
+    if (!f) {
+        fprintf(stderr, "overcast-bench: cannot write %s\n", path);
+        return;
+    }
+    int dims[3] = {img->width, img->height, img->samples};
+    long counts[2] = {img->paths_cut, img->dispatches};
+    size_t n = (size_t)img->width * (size_t)img->height;
+    bool ok = fwrite("OVCREF1", 1, 8, f) == 8 && fwrite(dims, sizeof dims, 1, f) == 1 &&
+              fwrite(counts, sizeof counts, 1, f) == 1 &&
+              fwrite(img->rgbt, sizeof(float), n * 4, f) == n * 4 &&
+              fwrite(img->std_error, sizeof(float), n, f) == n;
+    if (fclose(f) != 0 || !ok) {
+        fprintf(stderr, "overcast-bench: writing %s failed\n", path);
+        remove(path);
+    }
 }
 
 static int usage(void)
 {
-    fputs("usage: overcast-bench [--quick] [--stability] [--slabs] [--out DIR] [--size WxH] "
-          "[--samples N] [--help]\n"
+    fputs("usage: overcast-bench [--quick] [--stability] [--slabs] [--decompose] [--out DIR]\n"
+          "       [--size WxH] [--samples N] [--reference CSV] [--reference-cache DIR]\n"
+          "       [--scene NAME] [--help]\n"
           "  --quick       two scenes, the presets, 32x18, 16 paths: seconds (the test suite)\n"
           "  --stability   the stress scenes with the balanced preset (stability.csv); with\n"
           "                --quick all of them at 32x18, 16 paths\n"
           "  --slabs       the uniform slabs (tau 2-50, isotropic and HG 0.85, three views):\n"
           "                each preset's radiance against the tracer's (slabs.csv)\n"
+          "  --reference CSV  with --slabs: the tracer's values from an earlier slabs.csv\n"
+          "                (same cases) instead of tracing them again\n"
+          "  --reference-cache DIR  keep each scene's traced reference in DIR and reuse it\n"
+          "                (same size and paths); empty DIR when the tracer or a scene changes\n"
+          "  --scene NAME  that scene alone (results.csv then holds it alone; no chart)\n"
+          "  --decompose   each scene's light split into single and multiple scattering, sky\n"
+          "                and ground, reference against renderer (decompose.csv)\n"
           "  --out DIR     where results.csv, chart.png, chart.svg go (default bench-results)\n"
           "  --size WxH    image size (default 64x36)\n"
           "  --samples N   reference paths per pixel (default 256)\n", stderr);
@@ -527,10 +862,13 @@ static int usage(void)
 int main(int argc, char **argv)
 {
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines as they come, also into a log */
-    options o = {"bench-results", 64, 36, 256, false, false, false};
+    options o = {"bench-results", 64, 36, 256, false, false, false, false, NULL, NULL, NULL};
     static const struct option long_options[] = {
         {"quick", no_argument, NULL, 'q'},    {"stability", no_argument, NULL, 's'},
-        {"slabs", no_argument, NULL, 'b'},
+        {"slabs", no_argument, NULL, 'b'},   {"reference", required_argument, NULL, 'r'},
+        {"reference-cache", required_argument, NULL, 'c'},
+        {"scene", required_argument, NULL, 'e'},
+        {"decompose", no_argument, NULL, 'd'},
         {"out", required_argument, NULL, 'o'}, {"size", required_argument, NULL, 'z'},
         {"samples", required_argument, NULL, 'n'}, {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
@@ -542,6 +880,10 @@ int main(int argc, char **argv)
         case 'q': o.quick = true; break;
         case 's': o.stability = true; break;
         case 'b': o.slabs = true; break;
+        case 'r': o.reference = optarg; break;
+        case 'c': o.cache = optarg; break;
+        case 'e': o.only = optarg; break;
+        case 'd': o.decompose = true; break;
         case 'o': o.out = optarg; break;
         case 'z':
             if (sscanf(optarg, "%dx%d%c", &o.width, &o.height, &tail) != 2 || o.width < 4 ||
@@ -575,6 +917,10 @@ int main(int argc, char **argv)
     }
     if (o.quick && !samples_set)
         o.samples = 16;
+    if (o.cache && mkdir(o.cache, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "overcast-bench: cannot create %s: %s\n", o.cache, strerror(errno));
+        return 1;
+    }
     if (mkdir(o.out, 0777) != 0 && errno != EEXIST) {
         fprintf(stderr, "overcast-bench: cannot create %s: %s\n", o.out, strerror(errno));
         return 1;
@@ -600,8 +946,8 @@ int main(int argc, char **argv)
         hgl_destroy(ctx);
         return 1;
     }
-    if (o.slabs) {
-        int status = run_slabs(sky, &o);
+    if (o.slabs || o.decompose) {
+        int status = o.slabs ? run_slabs(sky, &o) : run_decompose(sky, &o);
         overcast_destroy(sky);
         hgl_destroy(ctx);
         return status;
@@ -628,10 +974,14 @@ int main(int argc, char **argv)
     }
     fprintf(csv, "scene,config,knob,steps,light_steps,octaves,phase,taa_window,render_scale,"
                  "reference_paths,gpu_ms,wall_ms,rel_lum_error,transmittance_error,log_rmse,"
-                 "reference_noise,invalid,pareto\n");
+                 "reference_noise,invalid,pareto,lum_ratio\n");
     int status = 0;
+    bool found = !o.only;
     for (int s = 0; s < nscene; s++) {
         const scene *sc = &list[s];
+        if (o.only && strcmp(o.only, sc->name) != 0)
+            continue;
+        found = true;
         overcast_view v = view_of(sc, o.width, o.height);
         if (!setup_scene(sky, sc)) {
             fprintf(stderr, "overcast-bench: scene %s: %s\n", sc->name, overcast_last_error(sky));
@@ -647,24 +997,31 @@ int main(int argc, char **argv)
         overcast_set_lighting(sky, NULL);
         double t0 = now_ms();
         overcast_truth_image ref;
-        if (overcast_truth_render(sky, &v, o.samples, 1u, &ref) != OVERCAST_OK) {
-            fprintf(stderr, "overcast-bench: reference %s: %s\n", sc->name,
-                    overcast_last_error(sky));
-            status = 1;
-            continue;
+        bool cached = o.cache && cache_read(o.cache, sc->name, o.width, o.height, o.samples, &ref);
+        if (!cached) {
+            if (overcast_truth_render(sky, &v, o.samples, 1u, &ref) != OVERCAST_OK) {
+                fprintf(stderr, "overcast-bench: reference %s: %s\n", sc->name,
+                        overcast_last_error(sky));
+                status = 1;
+                continue;
+            }
+            if (o.cache)
+                cache_write(o.cache, sc->name, &ref);
         }
         int ref_invalid = 0;
         for (int i = 0; i < ref.width * ref.height * 4; i++)
             ref_invalid += !isfinite(ref.rgbt[i]);
-        printf("%s: reference %d paths per pixel in %.1f s (%ld dispatches, %ld paths cut)%s\n",
-               sc->name, o.samples, (now_ms() - t0) * 1e-3, ref.dispatches, ref.paths_cut,
+        printf("%s: reference %d paths per pixel %s %.1f s (%ld dispatches, %ld paths cut)%s\n",
+               sc->name, o.samples, cached ? "from the cache in" : "in",
+               (now_ms() - t0) * 1e-3, ref.dispatches, ref.paths_cut,
                ref_invalid ? " (INVALID VALUES)" : "");
         if (ref.paths_cut > 0)
             status = 1; /* a reference with cut paths is biased dark: the run fails */
         unsigned char *mask = malloc((size_t)o.width * (size_t)o.height);
         int kept = sun_mask(sky, &v, mask);
         if (kept < o.width * o.height)
-            printf("  (%d pixels within 2 deg of the sun left out)\n", o.width * o.height - kept);
+            printf("  (%d pixels within %.0f deg of the sun left out)\n", o.width * o.height - kept,
+                   OVC_SUN_CONE_DEG);
         result r[40];
         for (int c = 0; c < nconfig; c++)
             run_config(sky, &v, &configs[c], &ref, mask, &r[c]);
@@ -690,25 +1047,36 @@ int main(int argc, char **argv)
             bool on_front = r[c].pareto;
             overcast_lighting l;
             overcast_resolve_lighting(configs[c].quality, &configs[c].lighting, &l, NULL);
-            fprintf(csv, "%s,%s,%s,%d,%d,%d,%d,%d,%.2f,%d,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%d,%d\n",
+            fprintf(csv, "%s,%s,%s,%d,%d,%d,%d,%d,%.2f,%d,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%d,%d,"
+                         "%.4f\n",
                     sc->name, configs[c].name, configs[c].knob, l.steps, l.light_steps,
                     l.octaves, (int)l.phase, configs[c].window, l.render_scale, o.samples,
                     r[c].gpu_ms, r[c].wall_ms, r[c].rel_error, r[c].t_error, r[c].log_rmse,
-                    r[c].noise, r[c].invalid + ref_invalid, on_front ? 1 : 0);
+                    r[c].noise, r[c].invalid + ref_invalid, on_front ? 1 : 0, r[c].lum_ratio);
             printf("  %-20s %8.2f ms GPU %8.2f ms wall  error %.4f (reference noise %.4f)  "
-                   "T %.4f  log %.3f%s%s\n", configs[c].name, r[c].gpu_ms, r[c].wall_ms,
-                   r[c].rel_error, r[c].noise, r[c].t_error, r[c].log_rmse,
+                   "T %.4f  log %.3f  L/L_ref %.3f%s%s\n", configs[c].name, r[c].gpu_ms,
+                   r[c].wall_ms, r[c].rel_error, r[c].noise, r[c].t_error, r[c].log_rmse,
+                   r[c].lum_ratio,
                    on_front ? "  [front]" : "", r[c].invalid ? "  INVALID" : "");
             if (r[c].invalid || ref_invalid)
                 status = 1;
         }
-        overcast_truth_release(sky, &ref);
+        if (cached) {
+            free(ref.rgbt);
+            free(ref.std_error);
+        } else {
+            overcast_truth_release(sky, &ref);
+        }
         fflush(csv);
     }
     fclose(csv);
     overcast_destroy(sky);
     hgl_destroy(ctx);
-    if (!o.stability && write_chart(&o, renderer, nconfig) != 0) {
+    if (!found) {
+        fprintf(stderr, "overcast-bench: --scene %s: no such scene\n", o.only);
+        return 2;
+    }
+    if (!o.stability && !o.only && write_chart(&o, renderer, nconfig) != 0) {
         fprintf(stderr, "overcast-bench: gnuplot failed\n");
         status = 1;
     }
