@@ -163,6 +163,18 @@ static int make_configs(config *c, bool quick)
         c[i].lighting.multiple_scattering = OVERCAST_MS_OCTAVES;
     SWEEP("render_scale", render_scale, scales, 2, "%.2f")
 #undef SWEEP
+    /* balanced as it was before the local-slab model: the octave sum, 6 light steps of 40 m
+     * growing 2x: the time the presets are held to (README "Ground truth"). */
+    memset(&c[n], 0, sizeof c[n]);
+    c[n].knob = "multiple_scattering";
+    c[n].quality = OVERCAST_QUALITY_BALANCED;
+    c[n].window = 8;
+    c[n].lighting.multiple_scattering = OVERCAST_MS_OCTAVES;
+    c[n].lighting.light_steps = 6;
+    c[n].lighting.light_step_m = 40.0;
+    c[n].lighting.light_step_growth = 2.0;
+    snprintf(c[n].name, sizeof c[n].name, "balanced-before");
+    n++;
     /* The multiple-scattering candidates besides the preset's (octaves: the sweep above). */
     memset(&c[n], 0, sizeof c[n]);
     c[n].knob = "multiple_scattering";

@@ -24,7 +24,8 @@
 // growth, 2 by default) give tau; l0 is lengthened where the steps would end inside the
 // shaped layers, so a low sun's long way through them is always crossed (a tau cut short
 // over-lights the cloud: at sunset 7x in single scattering; the local-slab models' beam falls
-// as exp(-(1 - w g^2) tau), slower still); fixed steps (growth 1, the seed preset's
+// as exp(-(1 - w g^2) tau), slower still), and the march stops once past that top (a thin
+// deck under a high sun takes a few of its steps); fixed steps (growth 1, the seed preset's
 // 10 x 19.6 m) stay as set. Uniform layers add theirs in closed form (extinction times the sun ray's length
 // in the shell), so the slab's answer is exact. (Mesa llvmpipe ends a
 // loop after 65535 iterations of its nested loops; in real use the march stays far below.)
@@ -145,10 +146,13 @@ float optical_depth_to_sun(vec3 o, float jitter)
     // the way out (a low sun), every step is lengthened alike.
     float g = ovc_render.light_step_growth;
     float span = g > 1.0001 ? (pow(g, float(n)) - 1.0) / (g - 1.0) : float(n);
-    if (ovc_render.light_reach != 0) // growing steps; fixed ones (the seed's) stay as set
-        step_len = max(step_len, shaped_reach(o) / span);
+    float reach = 3.0e38;
+    if (ovc_render.light_reach != 0) { // growing steps; fixed ones (the seed's) stay as set
+        reach = shaped_reach(o);
+        step_len = max(step_len, reach / span);
+    }
     for (int k = 0; k < OVC_MAX_LIGHT_STEPS; k++) {
-        if (k >= n)
+        if (k >= n || s >= reach) // past the shaped layers' top nothing is left to sample
             break;
         int layer;
         float sigma_t;
