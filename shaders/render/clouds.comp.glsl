@@ -164,17 +164,18 @@ float optical_depth_to_sun(vec3 o, float jitter)
     return tau;
 }
 
-// The optical depth from offset o straight down (-up) over `drop` metres to its layer's
-// base, from OVC_BELOW_SAMPLES samples of the base shape (no detail erosion) at the midpoints
-// of equal pieces: the local slab's depth below a sample in a shaped cloud.
-const int OVC_BELOW_SAMPLES = 3;
-float depth_below(vec3 o, vec3 up, float drop)
+// The optical depth from offset o along the unit vector `dir` over `length` metres, from
+// OVC_PROBE_SAMPLES samples of the base shape (no detail erosion) at the midpoints of equal
+// pieces: the local slab's depth below a sample in a shaped cloud (straight down to its
+// layer's base), and above it (straight up to the top) where the sun gives no tau.
+const int OVC_PROBE_SAMPLES = 3;
+float depth_probe(vec3 o, vec3 dir, float length)
 {
-    float piece = drop / float(OVC_BELOW_SAMPLES), tau = 0.0;
-    for (int k = 0; k < OVC_BELOW_SAMPLES; k++) {
+    float piece = length / float(OVC_PROBE_SAMPLES), tau = 0.0;
+    for (int k = 0; k < OVC_PROBE_SAMPLES; k++) {
         int layer;
         float sigma_t;
-        cloud_density_at(o - (float(k) + 0.5) * piece * up, true, false, layer, sigma_t);
+        cloud_density_at(o + (float(k) + 0.5) * piece * dir, true, false, layer, sigma_t);
         tau += sigma_t * piece;
     }
     return tau;
@@ -267,12 +268,14 @@ void main()
                 vec2 foot;
                 float alt = cloud_altitude(o, foot);
                 float drop = max(alt - ovc_layer[layer].base_m, 0.0);
-                float below = sigma_t * drop;
-                if (ovc_layer[layer].uniform_slab == 0)
-                    below = depth_below(o, up_s, drop);
-                float above = ovc_layer[layer].uniform_slab != 0
-                                  ? sigma_t * max(ovc_layer[layer].top_m - alt, 0.0)
-                                  : min(tau, 1e3) * max(mu0, 0.2);
+                float rise = max(ovc_layer[layer].top_m - alt, 0.0);
+                float below = sigma_t * drop, above = sigma_t * rise;
+                if (ovc_layer[layer].uniform_slab == 0) {
+                    below = depth_probe(o, -up_s, drop);
+                    // Above: the light march's tau projected on the vertical; with no sun (or
+                    // the planet's shadow) a probe up, so the sky still lights the tops.
+                    above = tau < 1e3 ? tau * max(mu0, 0.2) : depth_probe(o, up_s, rise);
+                }
                 float cover = ovc_layer[layer].uniform_slab != 0
                                   ? 1.0 : clamp(ovc_layer[layer].coverage, 0.0, 1.0);
                 light = ms_light(u, -dot(d, up_s), mu0, tau, above, below,

@@ -37,7 +37,8 @@
 // (1 + g)^2). Orders past 8 are lumped into the 8th (energy exact).
 // Local slab: uniform layers give tau above and below the sample exactly (extinction times
 // the height to the top and from the base); in shaped clouds tau above is tau_sun mu0 (the
-// light march's) and tau below the local extinction times the height above the layer base.
+// light march's; a three-sample probe straight up where there is no sun) and tau below a
+// three-sample probe straight down to the layer base (clouds.comp.glsl).
 // mu0 below 0.2 is taken as 0.2 for the slab's geometry (clouds lit from the side). The
 // ground under a shaped layer is lit as the layer's coverage says: the covered part through
 // the local slab, the rest by the open sun and sky; under a uniform layer all of it is covered. Units:
