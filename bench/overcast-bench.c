@@ -693,7 +693,7 @@ static double truth_mean(overcast_sky *sky, const overcast_view *v, const option
 
 static int run_decompose(overcast_sky *sky, const options *o)
 {
-    FILE *csv = open_output(o, "slabs.csv");
+    FILE *csv = open_output(o, "decompose.csv");
     if (!csv)
         return 1;
     fprintf(csv, "scene,component,reference,reference_se,share,balanced,octaves\n");
