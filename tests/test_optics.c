@@ -205,10 +205,10 @@ static void test_two_stream_conservative(void)
 }
 
 /* w < 1 (both branches of the twin: k tau* below and above 1), a deck and a ground 40 %
- * covered: the field satisfies the two differential equations (central differences, h = 1e-4 tau*: truncation h^2/6 times the
- * third derivative, below 1e-7 here) and the boundary rows (to rounding, 1e-10); with w = 1
- * and a black ground it conserves flux: reflected + diffusely transmitted + direct = mu0
- * (1e-10). */
+ * covered: the field satisfies the two differential equations (central differences,
+ * h = 1e-4 tau*: truncation h^2/6 times the third derivative, below 1e-7 here) and the
+ * boundary rows (to rounding, 1e-10); with w = 1 and a black ground it conserves flux:
+ * reflected + diffusely transmitted + direct = mu0 (1e-10). */
 static void test_two_stream_equations(void)
 {
     const double ws[3] = {0.5, 0.9, 0.999}, gs[2] = {0.0, 0.6}, mus[2] = {0.4, 0.9};

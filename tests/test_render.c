@@ -223,7 +223,8 @@ static void test_slab_two_stream(overcast_sky *sky)
                 double expect = slab_two_stream(series, 0.01, 200.0, mu_v, mu_s, u, 0.5, 0.1, 0.3);
                 double e = fabs(c[0] - expect) / expect;
                 printf("%s view %2.0f deg, sun %2.0f deg: L %.6f (twin %.6f, %+.2f%%)\n",
-                       series ? "two-stream series" : "two-stream       ", slab_pitches[i], slab_suns[j],
+                       series ? "two-stream series" : "two-stream       ", slab_pitches[i],
+                       slab_suns[j],
                        c[0], expect, 100.0 * (c[0] - expect) / expect);
                 worst[series] = fmax(worst[series], e);
             }

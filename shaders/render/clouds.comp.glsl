@@ -26,8 +26,8 @@
 // over-lights the cloud: at sunset 7x in single scattering; the local-slab models' beam falls
 // as exp(-(1 - w g^2) tau), slower still), and the march stops once past that top (a thin
 // deck under a high sun takes a few of its steps); fixed steps (growth 1, the seed preset's
-// 10 x 19.6 m) stay as set. Uniform layers add theirs in closed form (extinction times the sun ray's length
-// in the shell), so the slab's answer is exact. (Mesa llvmpipe ends a
+// 10 x 19.6 m) stay as set. Uniform layers add theirs in closed form (extinction times the
+// sun ray's length in the shell), so the slab's answer is exact. (Mesa llvmpipe ends a
 // loop after 65535 iterations of its nested loops; in real use the march stays far below.)
 // Hillaire's step formula is exact for any dt through a homogeneous piece, so the variable
 // steps cost accuracy only where the density varies inside a step.

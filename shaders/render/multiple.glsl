@@ -41,8 +41,9 @@
 // three-sample probe straight down to the layer base (clouds.comp.glsl).
 // mu0 below 0.2 is taken as 0.2 for the slab's geometry (clouds lit from the side). The
 // ground under a shaped layer is lit as the layer's coverage says: the covered part through
-// the local slab, the rest by the open sun and sky; under a uniform layer all of it is covered. Units:
-// radiance per unit sun irradiance (or per the sky's radiance), 1/sr; optical depths.
+// the local slab, the rest by the open sun and sky; under a uniform layer all of it is
+// covered. Units: radiance per unit sun irradiance (or per the sky's radiance), 1/sr; optical
+// depths.
 // The solver is render/two_stream.glsl. Checked on the slabs of tests/test_truth_slab.c by
 // overcast-bench --slabs (README "Multiple scattering").
 

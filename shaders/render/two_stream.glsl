@@ -25,7 +25,8 @@ float ovc_sinhc(float k, float t)
 // albedo and asymmetry; mu0 > 0; ground: Lambertian albedo under the slab; cover: the
 // fraction of the ground the cloud covers (1 for a deck): the rest is lit by the open sun
 // and sky, mu0 E + pi L_sky, and the bottom row becomes
-//   I0 + 2/3 I1 = A c (I0 - 2/3 I1) + A c mu0 E exp(-tau*/mu0) / pi + A (1 - c) (mu0 E / pi + L_sky).
+//   I0 + 2/3 I1 = A c (I0 - 2/3 I1) + A c mu0 E exp(-tau*/mu0) / pi
+//                 + A (1 - c) (mu0 E / pi + L_sky).
 vec4 two_stream(float w, float g, float mu0, float t, float depth_total, float ground,
                 float cover)
 {

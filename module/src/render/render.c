@@ -34,14 +34,14 @@ typedef struct ovc_preset {
 } ovc_preset;
 
 static const ovc_preset presets[4] = {
-    /* low */ {48, 6000.0, 300000.0, 6, 40.0, 1.8, OVERCAST_MS_TWO_STREAM_SERIES, 4, 0.5, 0.65, 0.5,
-               OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5},
-    /* balanced */ {96, 8000.0, 300000.0, 12, 30.0, 1.4, OVERCAST_MS_TWO_STREAM_SERIES, 8, 0.5, 0.65, 0.5,
-                    OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5},
-    /* high */ {192, 16000.0, 300000.0, 24, 20.0, 1.2, OVERCAST_MS_TWO_STREAM_SERIES, 8, 0.5, 0.65, 0.5,
-                OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 1.0},
-    /* seed */ {36, 1e8, 50000.0, 10, 19.6, 1.0, OVERCAST_MS_OCTAVES, 8, 0.59, 0.84, 1.0, OVERCAST_PHASE_HG_DRAINE,
-                0.59, 0.69, 0.057, 27.11369, 1.0},
+    /* low */ {48, 6000.0, 300000.0, 6, 40.0, 1.8, OVERCAST_MS_TWO_STREAM_SERIES, 4, 0.5, 0.65,
+               0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5},
+    /* balanced */ {96, 8000.0, 300000.0, 12, 30.0, 1.4, OVERCAST_MS_TWO_STREAM_SERIES, 8, 0.5,
+                    0.65, 0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5},
+    /* high */ {192, 16000.0, 300000.0, 24, 20.0, 1.2, OVERCAST_MS_TWO_STREAM_SERIES, 8, 0.5, 0.65,
+                0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 1.0},
+    /* seed */ {36, 1e8, 50000.0, 10, 19.6, 1.0, OVERCAST_MS_OCTAVES, 8, 0.59, 0.84, 1.0,
+                OVERCAST_PHASE_HG_DRAINE, 0.59, 0.69, 0.057, 27.11369, 1.0},
 };
 
 static const ovc_preset *preset_of(overcast_quality quality)
