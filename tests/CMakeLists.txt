@@ -123,3 +123,7 @@ set_tests_properties(install_host PROPERTIES LABELS "install;fast" ENVIRONMENT "
 add_test(NAME bench_quick COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:overcast-bench>
          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-quick -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_quick.cmake)
 set_tests_properties(bench_quick PROPERTIES LABELS "gpu;slow" ENVIRONMENT "${OVC_TEST_ENV}")
+add_test(NAME bench_slabs COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:overcast-bench>
+         -DREFERENCE=${PROJECT_SOURCE_DIR}/bench/results/slabs.csv
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-slabs -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_slabs.cmake)
+set_tests_properties(bench_slabs PROPERTIES LABELS "gpu" ENVIRONMENT "${OVC_TEST_ENV}")
