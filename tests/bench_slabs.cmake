@@ -3,10 +3,10 @@
 # 0.85, three views. Guards the multiple-scattering model (README "Multiple scattering").
 # BENCH, REFERENCE, OUT.
 #   tau >= 10 (18 cases): balanced within 10 % of the tracer, the issue's bound; the committed
-#     tracer values carry 2.6-7.6 % error of their own (slabs.csv's reference_se), which the
-#     bound has to hold, and the model reads 0.96-1.09 there.
+#     tracer values carry 0.6-1.9 % error of their own (slabs.csv's reference_se, 4096
+#     paths per pixel), and the model reads 0.96-1.09 there.
 #   tau 2 (6 cases): within 0.5..2. These include the model's known misses (HG 0.85 seen 15
-#     and 75 deg from the sun: 0.66 and 1.76; README): the band only catches a broken model.
+#     and 75 deg from the sun: 0.65 and 1.72; README): the band only catches a broken model.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${BENCH} --slabs --reference ${REFERENCE} --out ${OUT}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
