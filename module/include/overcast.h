@@ -686,11 +686,11 @@ typedef struct overcast_lighting {
     double octave_extinction;       /* a in [0, 1]; default 0.5 (a <= b keeps energy; not
                                        enforced: one of the seed's presets has a > b) */
     double octave_contribution;     /* b in [0, 1]; default 0.65 (fitted to the path
-                                       tracer, README "Presets") */
+                                       tracer before its repair, README "Presets") */
     double octave_eccentricity;     /* c in [0, 1]; default 0.5 */
     double sun_irradiance[3];       /* linear RGB; default (1, 1, 1): output radiance is then
                                        relative to a sun of irradiance 1 */
-    double ambient_sky[3];          /* sky radiance lighting cloud tops, each 0..1e6;
+    double ambient_sky[3];          /* sky radiance lighting the clouds, each 0..1e6;
                                        default (0.05, 0.07, 0.11) x sun, a clear blue sky;
                                        (0, 0, 0) with its flag: none */
     double ground_albedo;           /* 0..1; default 0.15 (lights cloud bases from below);
@@ -700,13 +700,13 @@ typedef struct overcast_lighting {
     double step_growth_m;           /* distance at which the primary step has doubled (it
                                        grows linearly with distance), 100..1e8 m; default
                                        8 km; 1e8 is uniform steps */
-    int light_steps;                /* samples toward the sun, 1..64; default 6 */
-    double light_step_m;            /* first light step, metres, 1..10000; default 40;
+    int light_steps;                /* samples toward the sun, 1..64; default 12 */
+    double light_step_m;            /* first light step, metres, 1..10000; default 30;
                                        growing steps (growth > 1) are lengthened where they
                                        would end inside the shaped layers (a low sun); fixed
                                        ones (growth 1, the seed preset's) stay as set */
     double light_step_growth;       /* each light step is this times the one before, 1..4;
-                                       default 2 */
+                                       default 1.4 */
     double max_distance_m;          /* march no farther; default 300 km. Overcast also stops
                                        where the highest layer's top meets the horizon seen
                                        from the camera (nothing beyond it can be seen) */
