@@ -627,6 +627,103 @@ static int run_slabs(overcast_sky *sky, const options *o)
     return status;
 }
 
+/* --reference-cache: a scene's traced reference kept between runs, so that a change to the
+ * renderer alone is charted in minutes. The file names the scene, size and paths; it knows
+ * nothing of the tracer's code or the scene's definition: empty the folder when either
+ * changes. Images read from it are the bench's own memory (cached = true). */
+static void cache_path(char *path, size_t size, const char *dir, const char *name, int w,
+                       int h, int samples)
+{
+    snprintf(path, size, "%s/%s-%dx%d-%d.ref", dir, name, w, h, samples);
+}
+
+static bool cache_read(const char *dir, const char *name, int w, int h, int samples,
+                       overcast_truth_image *out)
+{
+    char path[1024];
+    cache_path(path, sizeof path, dir, name, w, h, samples);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return false;
+    char magic[8];
+    int dims[3];
+    long counts[2];
+    size_t n = (size_t)w * (size_t)h;
+    memset(out, 0, sizeof *out);
+    bool ok = fread(magic, 1, 8, f) == 8 && memcmp(magic, "OVCREF1", 8) == 0 &&
+              fread(dims, sizeof dims, 1, f) == 1 && dims[0] == w && dims[1] == h &&
+              dims[2] == samples && fread(counts, sizeof counts, 1, f) == 1;
+    if (ok) {
+        out->rgbt = malloc(n * 4 * sizeof(float));
+        out->std_error = malloc(n * sizeof(float));
+        ok = out->rgbt && out->std_error && fread(out->rgbt, sizeof(float), n * 4, f) == n * 4 &&
+             fread(out->std_error, sizeof(float), n, f) == n;
+    }
+    fclose(f);
+    if (!ok) {
+        free(out->rgbt);
+        free(out->std_error);
+        memset(out, 0, sizeof *out);
+        fprintf(stderr, "overcast-bench: %s is no reference of this size: tracing again\n", path);
+        return false;
+    }
+    out->width = w;
+    out->height = h;
+    out->samples = samples;
+    out->paths_cut = counts[0];
+    out->dispatches = counts[1];
+    return true;
+}
+
+static void cache_write(const char *dir, const char *name, const overcast_truth_image *img)
+{
+    char path[1024];
+    cache_path(path, sizeof path, dir, name, img->width, img->height, img->samples);
+    FILE *f = fopen(path, "wb");
+    if (!f) {
+        fprintf(stderr, "overcast-bench: cannot write %s\n", path);
+        return;
+    }
+    int dims[3] = {img->width, img->height, img->samples};
+    long counts[2] = {img->paths_cut, img->dispatches};
+    size_t n = (size_t)img->width * (size_t)img->height;
+    bool ok = fwrite("OVCREF1", 1, 8, f) == 8 && fwrite(dims, sizeof dims, 1, f) == 1 &&
+              fwrite(counts, sizeof counts, 1, f) == 1 &&
+              fwrite(img->rgbt, sizeof(float), n * 4, f) == n * 4 &&
+              fwrite(img->std_error, sizeof(float), n, f) == n;
+    if (fclose(f) != 0 || !ok) {
+        fprintf(stderr, "overcast-bench: writing %s failed\n", path);
+        remove(path);
+    }
+}
+
+/* A reference: from --reference-cache where it holds one of this name, size and paths, else
+ * traced (paths ended after max_order events, 0 for the truth) and kept there. *cached says
+ * whose memory it is, for reference_release. */
+static overcast_status reference_get(overcast_sky *sky, const overcast_view *v, const options *o,
+                                     const char *name, int max_order, uint32_t seed,
+                                     overcast_truth_image *ref, bool *cached)
+{
+    *cached = o->cache && cache_read(o->cache, name, v->viewport[2], v->viewport[3], o->samples,
+                                     ref);
+    if (*cached)
+        return OVERCAST_OK;
+    overcast_status s = overcast_truth_render_orders(sky, v, o->samples, seed, max_order, ref);
+    if (s == OVERCAST_OK && o->cache)
+        cache_write(o->cache, name, ref);
+    return s;
+}
+
+static void reference_release(overcast_sky *sky, overcast_truth_image *ref, bool cached)
+{
+    if (cached) {
+        free(ref->rgbt);
+        free(ref->std_error);
+    } else {
+        overcast_truth_release(sky, ref);
+    }
+}
+
 /* --decompose: where each scene's error is. The light is linear in its sources, so the
  * reference and the renderer are each traced or drawn four times per scene, with the scene's
  * own lighting and with parts of it switched off:
@@ -651,27 +748,16 @@ typedef struct light_variant {
     int max_order;
 } light_variant;
 
-static bool cache_read(const char *dir, const char *name, int w, int h, int samples,
-                       overcast_truth_image *out);
-static void cache_write(const char *dir, const char *name, const overcast_truth_image *img);
-
 /* The mean luminance of a traced variant (kept in --reference-cache as "<scene>-<variant>"). */
 static double truth_mean(overcast_sky *sky, const overcast_view *v, const options *o,
                          const char *name, int max_order, double *se, bool *ok)
 {
     overcast_truth_image ref;
-    bool cached = o->cache && cache_read(o->cache, name, v->viewport[2], v->viewport[3],
-                                         o->samples, &ref);
-    if (!cached) {
-        if (overcast_truth_render_orders(sky, v, o->samples, 5u, max_order, &ref) !=
-            OVERCAST_OK) {
-            fprintf(stderr, "overcast-bench: decompose reference: %s\n",
-                    overcast_last_error(sky));
-            *ok = false;
-            return 0.0;
-        }
-        if (o->cache)
-            cache_write(o->cache, name, &ref);
+    bool cached;
+    if (reference_get(sky, v, o, name, max_order, 5u, &ref, &cached) != OVERCAST_OK) {
+        fprintf(stderr, "overcast-bench: decompose reference: %s\n", overcast_last_error(sky));
+        *ok = false;
+        return 0.0;
     }
     int n = ref.width * ref.height;
     double mean = 0.0, var = 0.0;
@@ -682,12 +768,7 @@ static double truth_mean(overcast_sky *sky, const overcast_view *v, const option
     if (ref.paths_cut > 0)
         *ok = false;
     *se = sqrt(var) / n;
-    if (cached) {
-        free(ref.rgbt);
-        free(ref.std_error);
-    } else {
-        overcast_truth_release(sky, &ref);
-    }
+    reference_release(sky, &ref, cached);
     return mean;
 }
 
@@ -776,76 +857,6 @@ static int run_decompose(overcast_sky *sky, const options *o)
     fclose(csv);
     printf("overcast-bench: wrote %s/decompose.csv\n", o->out);
     return status;
-}
-
-/* --reference-cache: a scene's traced reference kept between runs, so that a change to the
- * renderer alone is charted in minutes. The file names the scene, size and paths; it knows
- * nothing of the tracer's code or the scene's definition: empty the folder when either
- * changes. Images read from it are the bench's own memory (cached = true). */
-static void cache_path(char *path, size_t size, const char *dir, const char *name, int w,
-                       int h, int samples)
-{
-    snprintf(path, size, "%s/%s-%dx%d-%d.ref", dir, name, w, h, samples);
-}
-
-static bool cache_read(const char *dir, const char *name, int w, int h, int samples,
-                       overcast_truth_image *out)
-{
-    char path[1024];
-    cache_path(path, sizeof path, dir, name, w, h, samples);
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return false;
-    char magic[8];
-    int dims[3];
-    long counts[2];
-    size_t n = (size_t)w * (size_t)h;
-    memset(out, 0, sizeof *out);
-    bool ok = fread(magic, 1, 8, f) == 8 && memcmp(magic, "OVCREF1", 8) == 0 &&
-              fread(dims, sizeof dims, 1, f) == 1 && dims[0] == w && dims[1] == h &&
-              dims[2] == samples && fread(counts, sizeof counts, 1, f) == 1;
-    if (ok) {
-        out->rgbt = malloc(n * 4 * sizeof(float));
-        out->std_error = malloc(n * sizeof(float));
-        ok = out->rgbt && out->std_error && fread(out->rgbt, sizeof(float), n * 4, f) == n * 4 &&
-             fread(out->std_error, sizeof(float), n, f) == n;
-    }
-    fclose(f);
-    if (!ok) {
-        free(out->rgbt);
-        free(out->std_error);
-        memset(out, 0, sizeof *out);
-        fprintf(stderr, "overcast-bench: %s is no reference of this size: tracing again\n", path);
-        return false;
-    }
-    out->width = w;
-    out->height = h;
-    out->samples = samples;
-    out->paths_cut = counts[0];
-    out->dispatches = counts[1];
-    return true;
-}
-
-static void cache_write(const char *dir, const char *name, const overcast_truth_image *img)
-{
-    char path[1024];
-    cache_path(path, sizeof path, dir, name, img->width, img->height, img->samples);
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        fprintf(stderr, "overcast-bench: cannot write %s\n", path);
-        return;
-    }
-    int dims[3] = {img->width, img->height, img->samples};
-    long counts[2] = {img->paths_cut, img->dispatches};
-    size_t n = (size_t)img->width * (size_t)img->height;
-    bool ok = fwrite("OVCREF1", 1, 8, f) == 8 && fwrite(dims, sizeof dims, 1, f) == 1 &&
-              fwrite(counts, sizeof counts, 1, f) == 1 &&
-              fwrite(img->rgbt, sizeof(float), n * 4, f) == n * 4 &&
-              fwrite(img->std_error, sizeof(float), n, f) == n;
-    if (fclose(f) != 0 || !ok) {
-        fprintf(stderr, "overcast-bench: writing %s failed\n", path);
-        remove(path);
-    }
 }
 
 static int usage(void)
@@ -1009,16 +1020,12 @@ int main(int argc, char **argv)
         overcast_set_lighting(sky, NULL);
         double t0 = now_ms();
         overcast_truth_image ref;
-        bool cached = o.cache && cache_read(o.cache, sc->name, o.width, o.height, o.samples, &ref);
-        if (!cached) {
-            if (overcast_truth_render(sky, &v, o.samples, 1u, &ref) != OVERCAST_OK) {
-                fprintf(stderr, "overcast-bench: reference %s: %s\n", sc->name,
-                        overcast_last_error(sky));
-                status = 1;
-                continue;
-            }
-            if (o.cache)
-                cache_write(o.cache, sc->name, &ref);
+        bool cached;
+        if (reference_get(sky, &v, &o, sc->name, 0, 1u, &ref, &cached) != OVERCAST_OK) {
+            fprintf(stderr, "overcast-bench: reference %s: %s\n", sc->name,
+                    overcast_last_error(sky));
+            status = 1;
+            continue;
         }
         int ref_invalid = 0;
         for (int i = 0; i < ref.width * ref.height * 4; i++)
@@ -1073,12 +1080,7 @@ int main(int argc, char **argv)
             if (r[c].invalid || ref_invalid)
                 status = 1;
         }
-        if (cached) {
-            free(ref.rgbt);
-            free(ref.std_error);
-        } else {
-            overcast_truth_release(sky, &ref);
-        }
+        reference_release(sky, &ref, cached);
         fflush(csv);
     }
     fclose(csv);

@@ -63,7 +63,7 @@ static const member render_members[] = {
     R(phase_params), R(octave_a), R(octave_b), R(octave_c), R(octave_count), R(max_distance_m),
     R(steps), R(light_steps), R(light_step_m), R(target_size), R(light_step_growth),
     R(step_growth_m), R(depth_kind), R(log_depth_c), R(log_depth_far_m), R(phase_kind),
-    R(taa_rooks), R(taa_segment), R(taa_window), R(taa_noise_phase), R(ms_model), R(light_reach),
+    R(taa_rooks), R(taa_segment), R(taa_window), R(taa_noise_phase), R(ms_model), R(pad2),
 };
 
 #define TB(field) M("OvcTemporal", ovc_temporal_block, field)

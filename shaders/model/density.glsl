@@ -55,6 +55,15 @@ float cloud_altitude(vec3 o, out vec2 foot)
     return (dot(q, q) + 2.0 * r * q.z) / (len + r);
 }
 
+// The height above the anchor sphere of camera-relative point o and its local up.
+float cloud_frame(vec3 o, out vec3 up)
+{
+    vec3 q = ovc_frame.camera_anchor_m + o;
+    up = normalize(vec3(q.xy, q.z + ovc_frame.planet_radius_m));
+    vec2 foot;
+    return cloud_altitude(o, foot);
+}
+
 // The height fraction of `altitude` in layer i, or -1 outside its shell.
 float layer_fraction(int i, float altitude)
 {

@@ -94,10 +94,8 @@ float uniform_depth_to_sun(vec3 o)
 {
     vec3 l = ovc_render.sun_dir;
     float r = ovc_frame.planet_radius_m;
-    vec2 foot;
-    float a = cloud_altitude(o, foot);
-    vec3 q = ovc_frame.camera_anchor_m + o;
-    vec3 up = normalize(vec3(q.xy, q.z + r));
+    vec3 up;
+    float a = cloud_frame(o, up);
     float tau = 0.0;
     for (int i = 0; i < ovc_layer_count; i++) {
         if (ovc_layer[i].uniform_slab == 0)
@@ -127,12 +125,10 @@ float shaped_reach(vec3 o)
     for (int i = 0; i < ovc_layer_count; i++)
         if (ovc_layer[i].uniform_slab == 0)
             top = max(top, ovc_layer[i].top_m);
-    vec2 foot;
-    float a = cloud_altitude(o, foot), r = ovc_frame.planet_radius_m;
+    vec3 up;
+    float a = cloud_frame(o, up), r = ovc_frame.planet_radius_m;
     if (top < a)
         return 0.0;
-    vec3 q = ovc_frame.camera_anchor_m + o;
-    vec3 up = normalize(vec3(q.xy, q.z + r));
     vec2 tt = ray_sphere(ovc_render.sun_dir, up, a - top, r + top);
     return ray_sphere_hit(tt) ? max(tt.y, 0.0) : 0.0;
 }
@@ -147,7 +143,7 @@ float optical_depth_to_sun(vec3 o, float jitter)
     float g = ovc_render.light_step_growth;
     float span = g > 1.0001 ? (pow(g, float(n)) - 1.0) / (g - 1.0) : float(n);
     float reach = 3.0e38;
-    if (ovc_render.light_reach != 0) { // growing steps; fixed ones (the seed's) stay as set
+    if (g > 1.0) { // growing steps; fixed ones (the seed's) stay as set
         reach = shaped_reach(o);
         step_len = max(step_len, reach / span);
     }
@@ -262,11 +258,9 @@ void main()
             } else {
                 // The local slab (multiple.glsl): the sample's up, and its depths above and
                 // below, exact in uniform layers.
-                vec3 q = ovc_frame.camera_anchor_m + o;
-                vec3 up_s = normalize(vec3(q.xy, q.z + r));
+                vec3 up_s;
+                float alt = cloud_frame(o, up_s);
                 float mu0 = dot(ovc_render.sun_dir, up_s);
-                vec2 foot;
-                float alt = cloud_altitude(o, foot);
                 float drop = max(alt - ovc_layer[layer].base_m, 0.0);
                 float rise = max(ovc_layer[layer].top_m - alt, 0.0);
                 float below = sigma_t * drop, above = sigma_t * rise;

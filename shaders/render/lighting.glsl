@@ -48,8 +48,7 @@ layout(std140, binding = OVC_UBO_RENDER) uniform OvcRender {
     vec2 taa_noise_phase;      // this frame's shifts of the blue noise, primary and light march
                                // (R2 sequence, formed in double on the CPU)
     int ms_model;              // OVC_MS_*: octaves, two-stream, two-stream with the series
-    int light_reach;           // 1: light steps lengthened to leave the shaped layers
-                               // (growing steps; fixed ones stay as set)
+    float pad2;
 } ovc_render;
 
 vec4 octave_params()

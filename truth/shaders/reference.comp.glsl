@@ -70,16 +70,6 @@ const uint OVC_FLIGHT = 2u; // delta tracking of a free flight
 const uint OVC_SHADOW = 3u; // ratio tracking of a next event's shadow ray
 const uint OVC_DONE = 4u;   // every sample is in accum
 
-// Height above the anchor sphere and the "up" of camera-relative point o.
-float point_frame(vec3 o, out vec3 up)
-{
-    float r = ovc_frame.planet_radius_m;
-    vec3 q = ovc_frame.camera_anchor_m + o;
-    up = normalize(vec3(q.xy, q.z + r));
-    vec2 foot;
-    return cloud_altitude(o, foot);
-}
-
 // The distance to the ground along (o, d), or a huge value.
 float ground_distance(vec3 d, vec3 up, float h)
 {
@@ -92,7 +82,7 @@ int point_segments(vec3 o, vec3 d, float t_end, out vec2 seg[OVC_MAX_SEGMENTS],
                    out int layer_of[OVC_MAX_SEGMENTS])
 {
     vec3 up;
-    float h = point_frame(o, up);
+    float h = cloud_frame(o, up);
     return shell_segments(d, up, h, t_end, seg, layer_of);
 }
 
@@ -137,7 +127,7 @@ void begin_ray(vec3 o, vec3 d, float end)
 float flight_end(vec3 o, vec3 d)
 {
     vec3 up;
-    float h = point_frame(o, up);
+    float h = cloud_frame(o, up);
     return ground_distance(d, up, max(h, 0.01));
 }
 
@@ -261,7 +251,7 @@ void main()
                     finish_sample(i);
             } else { // escaped: the sky above, and the sun's disk reached by phase sampling
                 vec3 up;
-                point_frame(o, up);
+                cloud_frame(o, up);
                 if (dot(d, up) > 0.0)
                     P.radiance.rgb += P.weight.rgb * ovc_render.ambient_sky;
                 float last_pdf = P.weight.w;

@@ -44,6 +44,11 @@ static const ovc_preset presets[4] = {
                 OVERCAST_PHASE_HG_DRAINE, 0.59, 0.69, 0.057, 27.11369, 1.0},
 };
 
+_Static_assert(OVERCAST_MS_OCTAVES == OVC_MS_OCTAVES, "interface.h: OVC_MS_OCTAVES");
+_Static_assert(OVERCAST_MS_TWO_STREAM == OVC_MS_TWO_STREAM, "interface.h: OVC_MS_TWO_STREAM");
+_Static_assert(OVERCAST_MS_TWO_STREAM_SERIES == OVC_MS_TWO_STREAM_SERIES,
+               "interface.h: OVC_MS_TWO_STREAM_SERIES");
+
 static const ovc_preset *preset_of(overcast_quality quality)
 {
     int q = quality == OVERCAST_QUALITY_LOW ? 0 : quality == OVERCAST_QUALITY_HIGH ? 2
@@ -273,12 +278,7 @@ void ovc_render_block_fill(const ovc_render *r, const ovc_frame *f,
         out->phase_params[2] = (float)l->lobe_weight;
     }
     out->phase_g = (float)ovc_phase_mean_cosine(out->phase_kind, out->phase_params);
-    out->ms_model = l->multiple_scattering == OVERCAST_MS_OCTAVES     ? OVC_MS_OCTAVES
-                  : l->multiple_scattering == OVERCAST_MS_TWO_STREAM ? OVC_MS_TWO_STREAM
-                                                                      : OVC_MS_TWO_STREAM_SERIES;
-    /* Growing light steps reach out of the shaped layers; fixed ones (growth 1, the seed
-     * preset's 10 x 19.6 m) stay as set. */
-    out->light_reach = l->light_step_growth > 1.0 ? 1 : 0;
+    out->ms_model = (int32_t)l->multiple_scattering; /* resolved: never DEFAULT */
     out->octave_a = (float)l->octave_extinction;
     out->octave_b = (float)l->octave_contribution;
     out->octave_c = (float)l->octave_eccentricity;

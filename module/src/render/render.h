@@ -34,7 +34,7 @@ typedef struct ovc_render_block {
     int32_t taa_segment, taa_window;
     float taa_noise_phase[2];   /* the blue noise's shifts, primary and light march */
     int32_t ms_model;           /* OVC_MS_* */
-    int32_t light_reach;        /* 1: light steps lengthened to leave the shaped layers */
+    float pad2;
 } ovc_render_block;
 
 _Static_assert(offsetof(ovc_render_block, phase_params) == 48, "std140 OvcRender");
