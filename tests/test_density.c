@@ -265,6 +265,57 @@ static void test_wind_carries(overcast_sky *sky, GLuint program)
     free(x);
 }
 
+/* Empty-space skipping (density.glsl layer_empty_run): from points in the cumulus layer
+ * (layer 1, coverage 0.5) and at coverage 0.15, along horizontal directions, a run the cells
+ * allow holds no cloud at 32 points spread over it (the cloud test's base shape, which bounds
+ * the full density), and runs do occur. */
+static void test_empty_runs(overcast_sky *sky, ovc_shader_env *env, const ovc_frame *f,
+                            double coverage)
+{
+    overcast_layer layers[4];
+    memcpy(layers, test_layers, sizeof layers);
+    layers[1].coverage = coverage;
+    CHECK_EQ_INT(overcast_set_layers(sky, layers, 4), OVERCAST_OK);
+    overcast_view v = test_view();
+    ovc_frame g;
+    CHECK_EQ_INT(test_sky_frame(sky, &v, &g), OVERCAST_OK);
+    GLuint program = 0;
+    CHECK_EQ_INT(ovc_program_build(env, "tests/empty_probe.comp.glsl", NULL, &program),
+                 OVERCAST_OK);
+    if (!program)
+        return;
+    float (*pts)[4] = calloc(N, sizeof *pts), (*res)[4] = calloc(N, sizeof *res);
+    unsigned seed = 11u;
+    for (int i = 0; i < N; i++)
+        for (int k = 0; k < 4; k++) {
+            seed = seed * 1664525u + 1013904223u;
+            double r = (double)(seed >> 8) / 16777216.0;
+            pts[i][k] = (float)(k < 2 ? (r * 2.0 - 1.0) * 60000.0
+                                : k == 2 ? 1250.0 + 1700.0 * r - f->height_m : 6.2831853 * r);
+        }
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "u_layer"), 1);
+    probe_density(sky, program, &g, (const float (*)[4])pts, res, N);
+    int runs = 0, cloudy_runs = 0;
+    double length = 0.0;
+    for (int i = 0; i < N; i++) {
+        if (!(res[i][0] > 0.0f))
+            continue;
+        runs++;
+        length += res[i][0];
+        cloudy_runs += res[i][1] != 0.0f;
+    }
+    printf("empty-space skipping at coverage %.2f: %d of %d points may skip, mean run %.0f m, "
+           "runs with cloud in them %d\n", coverage, runs, N, runs ? length / runs : 0.0,
+           cloudy_runs);
+    CHECK(runs > N / 50);
+    CHECK_EQ_INT(cloudy_runs, 0);
+    glDeleteProgram(program);
+    free(pts);
+    free(res);
+    CHECK_EQ_INT(overcast_set_layers(sky, test_layers, 4), OVERCAST_OK);
+}
+
 static void run_on(hgl_api api, int major, int minor)
 {
     hgl_context *ctx = test_gl_context(api, major, minor);
@@ -312,28 +363,7 @@ static void run_on(hgl_api api, int major, int minor)
                                             f.height_m);
         }
     }
-    ovc_frame_block block;
-    ovc_frame_block_fill(&f, &block);
-    GLuint buffers[3];
-    glGenBuffers(3, buffers);
-    glBindBuffer(GL_UNIFORM_BUFFER, buffers[0]);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof block, &block, GL_STATIC_DRAW);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[1]);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, N * sizeof *pts, pts, GL_STATIC_DRAW);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TEST_SSBO_IN, buffers[1]);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[2]);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, N * sizeof *res, NULL, GL_DYNAMIC_READ);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OVC_TEST_SSBO_OUT, buffers[2]);
-    test_bind_model(sky, buffers[0]);
-    glUseProgram(program);
-    glUniform1i(glGetUniformLocation(program, "u_count"), N);
-    glDispatchCompute(N / OVC_TEST_GROUP, 1, 1);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    const float *got = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, N * sizeof *res, GL_MAP_READ_BIT);
-    CHECK(got != NULL);
-    if (got)
-        memcpy(res, got, N * sizeof *res);
-    glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
+    probe_density(sky, program, &f, (const float (*)[4])pts, res, N);
 
     int outside = 0, outside_nonzero = 0, zero_cov = 0, zero_cov_nonzero = 0, bad = 0;
     int in_cumulus = 0, cumulus_cloudy = 0, in_stratus = 0, stratus_cloudy = 0;
@@ -382,13 +412,13 @@ static void run_on(hgl_api api, int major, int minor)
     /* Float altitude: q is ~6e4 m (ulp 4e-3), the quotient adds a few ulps of 1e4: 0.05 m. */
     CHECK_NEAR(worst_alt, 0.0, 0.05);
 
-    glUseProgram(0);
-    glDeleteBuffers(3, buffers);
     free(pts);
     free(res);
     test_world_anchored(sky, program);
     test_wind_carries(sky, program);
     glDeleteProgram(program);
+    test_empty_runs(sky, &env, &f, 0.5);
+    test_empty_runs(sky, &env, &f, 0.15);
     overcast_destroy(sky);
     CHECK_EQ_INT(counter.live_blocks, 0);
     hgl_destroy(ctx);

@@ -34,7 +34,8 @@ typedef struct member {
 #define T(j, field) {"OvcTemporal.frames[" #j "]." #field, \
                      (j) * sizeof(ovc_taa_frame_block) + offsetof(ovc_taa_frame_block, field)}
 #define FRAME(j) T(j, projection), T(j, to_eye_row0), T(j, seconds_ago), T(j, to_eye_row1), \
-    T(j, in_window), T(j, to_eye_row2), T(j, same_view), T(j, camera_delta_m), T(j, pad0)
+    T(j, in_window), T(j, to_eye_row2), T(j, same_view), T(j, camera_delta_m), T(j, pad0), \
+    T(j, block_offset), T(j, pad1), T(j, pad2)
 
 static const member frame_members[] = {
     M("OvcFrame", ovc_frame_block, inv_projection), M("OvcFrame", ovc_frame_block, camera_to_anchor),
@@ -63,17 +64,21 @@ static const member render_members[] = {
     R(phase_params), R(octave_a), R(octave_b), R(octave_c), R(octave_count), R(max_distance_m),
     R(steps), R(light_steps), R(light_step_m), R(target_size), R(light_step_growth),
     R(step_growth_m), R(depth_kind), R(log_depth_c), R(log_depth_far_m), R(phase_kind),
-    R(taa_rooks), R(taa_segment), R(taa_window), R(taa_noise_phase), R(ms_model), R(pad2),
+    R(taa_rooks), R(taa_segment), R(taa_window), R(taa_noise_phase), R(ms_model), R(interleave),
+    R(block_offset), R(lod_distance_m), R(pad1),
 };
 
 #define TB(field) M("OvcTemporal", ovc_temporal_block, field)
 static const member temporal_members[] = {
     FRAME(0), FRAME(1), FRAME(2), FRAME(3), FRAME(4), FRAME(5), FRAME(6), FRAME(7),
     FRAME(8), FRAME(9), FRAME(10), FRAME(11), FRAME(12), FRAME(13), FRAME(14), FRAME(15),
-    TB(size_px), TB(clip_gamma), TB(window), TB(current_layer), TB(mode), TB(pad0), TB(pad1),
+    FRAME(16), FRAME(17), FRAME(18), FRAME(19), FRAME(20), FRAME(21), FRAME(22), FRAME(23),
+    FRAME(24), FRAME(25), FRAME(26), FRAME(27), FRAME(28), FRAME(29), FRAME(30), FRAME(31),
+    TB(size_px), TB(clip_gamma), TB(window), TB(current_layer), TB(mode), TB(interleave),
+    TB(all_same_view),
     TB(wind_speed_mps),
 };
-_Static_assert(OVC_TAA_MAX_FRAMES == 16, "temporal_members lists 16 frames");
+_Static_assert(OVC_TAA_MAX_FRAMES == 32, "temporal_members lists 32 frames");
 _Static_assert(OVC_MAX_LAYERS == 4, "layers_members lists 4 layers");
 
 typedef struct block_spec {
@@ -138,12 +143,12 @@ static void check_blocks(GLuint program, const char *entry, totals *t)
         glGetActiveUniformBlockiv(program, (GLuint)k, GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS, &active);
         CHECK_EQ_INT(size, b->size);
         CHECK_EQ_INT(binding, b->binding);
-        GLint indices[256];
-        CHECK(active <= 256);
+        GLint indices[1024];
+        CHECK(active <= 1024);
         glGetActiveUniformBlockiv(program, (GLuint)k, GL_UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES,
                                   indices);
         int matched = 0;
-        for (GLint m = 0; m < active && m < 256; m++) {
+        for (GLint m = 0; m < active && m < 1024; m++) {
             GLuint index = (GLuint)indices[m];
             char member_name[128];
             GLint array_size = 0;

@@ -36,7 +36,8 @@ static overcast_view view_of(pose p)
     return view_of_size(p, W, H);
 }
 
-static overcast_sky *make_sky(int steps)
+/* A cumulus sky marching every texel (interleave 1) or one in b^2 (interleave b). */
+static overcast_sky *make_sky_interleaved(int steps, int interleave)
 {
     overcast_sky *sky = test_cumulus_sky(7);
     if (!sky)
@@ -46,8 +47,14 @@ static overcast_sky *make_sky(int steps)
     l.steps = steps;
     l.light_steps = 4;
     l.render_scale = 1.0;
+    l.march_interleave = interleave;
     CHECK_EQ_INT(overcast_set_lighting(sky, &l), OVERCAST_OK);
     return sky;
+}
+
+static overcast_sky *make_sky(int steps)
+{
+    return make_sky_interleaved(steps, 1);
 }
 
 static void set_taa(overcast_sky *sky, overcast_taa_mode mode, int window)
@@ -135,12 +142,14 @@ static void test_exact_mean(overcast_sky *sky)
         }
         *(k == 2 ? &worst_3 : k == 7 ? &worst_8 : &worst_12) = worst;
     }
-    /* Float sums of at most 16 values: a few ulp (6e-8 each) relative. */
+    /* The mean of at most 16 half floats, summed in float and stored as a half float:
+     * within one ulp of the half float, 2^-10 = 9.8e-4 relative (llvmpipe's float-to-half
+     * store truncates; 1e-3 allowed). */
     printf("exact mean: result vs the mean of the window's frames, worst relative difference "
            "after 3 frames %.2g, 8 %.2g, 12 (window 8) %.2g\n", worst_3, worst_8, worst_12);
-    CHECK_NEAR(worst_3, 0.0, 1e-6);
-    CHECK_NEAR(worst_8, 0.0, 1e-6);
-    CHECK_NEAR(worst_12, 0.0, 1e-6);
+    CHECK_NEAR(worst_3, 0.0, 1e-3);
+    CHECK_NEAR(worst_8, 0.0, 1e-3);
+    CHECK_NEAR(worst_12, 0.0, 1e-3);
     /* And the frames do differ (the jitter is real). */
     CHECK(rms(frames, frames + PIXELS * 4) > 1e-4);
     free(frames);
@@ -216,17 +225,24 @@ static pose flight_pose(int k)
     return p;
 }
 
-static void test_flight(overcast_sky *sky, overcast_sky *ref_sky)
+/* The flight's per-frame converged renders: each pose alone, 16 frames of the 16-frame
+ * window (FLIGHT images; the caller frees them). */
+static float *flight_references(overcast_sky *ref_sky)
 {
     float *ref = malloc((size_t)FLIGHT * PIXELS * 4 * sizeof(float));
-    float *out = malloc(PIXELS * 4 * sizeof(float));
-    /* Per-frame converged renders: each pose alone, 16 frames of the 16-frame window. */
     set_taa(ref_sky, OVERCAST_TAA_UNIFIED, 16);
     for (int k = 0; k < FLIGHT; k++) {
         overcast_reset_history(ref_sky);
         for (int j = 0; j < 16; j++)
             render(ref_sky, flight_pose(k), ref + (size_t)k * PIXELS * 4, NULL);
     }
+    return ref;
+}
+
+static void test_flight(overcast_sky *sky, overcast_sky *ref_sky)
+{
+    float *ref = flight_references(ref_sky);
+    float *out = malloc(PIXELS * 4 * sizeof(float));
     const overcast_taa_mode modes[3] = {OVERCAST_TAA_UNIFIED, OVERCAST_TAA_SLIDING_WINDOW,
                                         OVERCAST_TAA_OFF};
     const char *names[3] = {"reprojection", "sliding window", "no TAA"};
@@ -399,15 +415,117 @@ static void test_cut(overcast_sky *sky)
     free(frame);
 }
 
+/* Reduced-rate marching, a still view: once the window is full every texel is the exact
+ * mean of the ring texels of the frames that marched it (each frame marched one texel of
+ * every b x b block: the one its offset names), and every texel was marched. */
+static void test_interleave_mean(int b, int window)
+{
+    overcast_sky *sky = make_sky_interleaved(32, b);
+    if (!sky)
+        return;
+    set_taa(sky, OVERCAST_TAA_UNIFIED, window);
+    overcast_reset_history(sky);
+    const int sw = (W + b - 1) / b, sh = (H + b - 1) / b;
+    float *out = malloc(PIXELS * 4 * sizeof(float));
+    render(sky, field, out, NULL);
+    const ovc_temporal *t = &sky->temporal;
+    const int layers = t->layers;
+    const int n = window ? window : b == 1 ? 8 : 8 * b; /* 0: the default */
+    CHECK_EQ_INT(layers, b * b * (n / (b * b) > 1 ? n / (b * b) : 1));
+    float *first = malloc((size_t)sw * sh * 4 * sizeof(float));
+    read_texture_size(t->ring, 0, sw, sh, first);
+    /* After one frame its own texels are read as they are (half float to half float). */
+    double worst_first = 0.0;
+    for (int y = t->frames[0].offset[1]; y < H; y += b)
+        for (int x = t->frames[0].offset[0]; x < W; x += b)
+            for (int c = 0; c < 4; c++)
+                worst_first = fmax(worst_first, fabs(out[4 * (y * W + x) + c] -
+                                                     first[4 * ((y / b) * sw + x / b) + c]));
+    for (int k = 1; k < layers; k++)
+        render(sky, field, out, NULL);
+    float *ring = malloc((size_t)layers * sw * sh * 4 * sizeof(float));
+    for (int j = 0; j < layers; j++)
+        read_texture_size(t->ring, j, sw, sh, ring + (size_t)j * sw * sh * 4);
+    double worst = 0.0;
+    int unmarched = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            double mean[4] = {0.0, 0.0, 0.0, 0.0};
+            int visits = 0;
+            for (int j = 0; j < layers; j++) {
+                if (t->frames[j].offset[0] != x % b || t->frames[j].offset[1] != y % b)
+                    continue;
+                visits++;
+                for (int c = 0; c < 4; c++)
+                    mean[c] += ring[(size_t)j * sw * sh * 4 + 4 * ((y / b) * sw + x / b) + c];
+            }
+            unmarched += visits == 0;
+            for (int c = 0; c < 4 && visits; c++) {
+                double m = mean[c] / visits;
+                worst = fmax(worst, fabs(out[4 * (y * W + x) + c] - m) / fmax(fabs(m), 1e-3));
+            }
+        }
+    printf("interleave %d (1/%d of the texels per frame), window %d (%d frames): first frame's "
+           "own texels worst difference %.2g; after the window each texel vs the mean of its "
+           "visits, worst relative %.2g, texels never marched %d\n", b, b * b, window, layers,
+           worst_first, worst, unmarched);
+    CHECK_NEAR(worst_first, 0.0, 0.0);
+    CHECK_NEAR(worst, 0.0, 1e-3); /* as test_exact_mean: half-float output */
+    CHECK_EQ_INT(unmarched, 0);
+    free(first);
+    free(ring);
+    free(out);
+    overcast_destroy(sky);
+}
+
+/* Reduced-rate marching on the scripted flight: error against the per-frame converged
+ * renders (every texel, 16 frames), with reprojection, next to every-texel marching with
+ * and without the TAA. */
+static void test_interleave_flight(overcast_sky *ref_sky)
+{
+    float *ref = flight_references(ref_sky);
+    float *out = malloc(PIXELS * 4 * sizeof(float));
+    const int bs[4] = {1, 1, 2, 4}, windows[4] = {1, 8, 0, 0}; /* 0: 16 and 32 frames */
+    double err[4], still[4];
+    for (int m = 0; m < 4; m++) {
+        overcast_sky *sky = make_sky_interleaved(32, bs[m]);
+        if (!sky)
+            return;
+        set_taa(sky, m == 0 ? OVERCAST_TAA_OFF : OVERCAST_TAA_UNIFIED, windows[m]);
+        for (int j = 0; j < 32; j++) /* converged before take-off */
+            render(sky, flight_pose(0), out, NULL);
+        still[m] = rms(out, ref);
+        double sum = 0.0;
+        for (int k = 1; k < FLIGHT; k++) {
+            render(sky, flight_pose(k), out, NULL);
+            sum += rms(out, ref + (size_t)k * PIXELS * 4);
+        }
+        err[m] = sum / (FLIGHT - 1);
+        overcast_destroy(sky);
+    }
+    printf("flight with reduced-rate marching: mean RMS error against converged renders: every "
+           "texel without TAA %.5f, with it %.5f; 1/4 of the texels per frame %.5f, 1/16 %.5f "
+           "(before take-off, still: %.5f, %.5f, %.5f, %.5f)\n", err[0], err[1], err[2], err[3],
+           still[0], still[1], still[2], still[3]);
+    /* Marching 1/4 of the texels, the reconstruction is closer to the converged image than
+     * marching every texel with no history; marching 1/16 it is as close (within 10 %: this
+     * fast flight, 12.5 m and up to 1.5 deg per frame, leaves each texel about one visit's
+     * worth of history, i.e. one frame's noise) at 1/16 of the march. */
+    CHECK(err[2] < err[0]);
+    CHECK(err[3] < 1.1 * err[0]);
+    free(ref);
+    free(out);
+}
+
 static void test_bad_settings(overcast_sky *sky)
 {
     overcast_temporal t;
     memset(&t, 0, sizeof t);
     t.window = 5;
     CHECK_EQ_INT(overcast_set_temporal(sky, &t), OVERCAST_OK);
-    t.window = 17;
+    t.window = 33;
     CHECK_EQ_INT(overcast_set_temporal(sky, &t), OVERCAST_INVALID_ARGUMENT);
-    CHECK_CONTAINS(overcast_last_error(sky), "temporal.window = 17: must be 1..16");
+    CHECK_CONTAINS(overcast_last_error(sky), "temporal.window = 33: must be 1..32");
     t.window = 0;
     t.mode = (overcast_taa_mode)7;
     CHECK_EQ_INT(overcast_set_temporal(sky, &t), OVERCAST_INVALID_ARGUMENT);
@@ -483,6 +601,11 @@ int main(void)
         test_convergence(sky, fine);
         test_flight(sky, fine);
         test_wind(sky, fine);
+        test_interleave_mean(2, 8);
+        test_interleave_mean(4, 16);
+        test_interleave_mean(4, 8);
+        test_interleave_mean(4, 0);
+        test_interleave_flight(fine);
     }
     overcast_destroy(sky);
     overcast_destroy(fine);

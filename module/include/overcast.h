@@ -57,7 +57,7 @@
  *   item a call touches is left at its GL initial value instead of the host's (the list is at
  *   overcast_gl_state_policy); reset the cache after the call.
  *
- *   Texture units Overcast binds: 0..10 (each with one target, and its sampler binding);
+ *   Texture units Overcast binds: 0..11 (each with one target, and its sampler binding);
  *   image units 0..1; uniform buffer bindings 0..3 and the generic uniform buffer binding.
  *   With a weather grid or regional layers, a frame also uploads to the weather map: the pixel
  *   unpack state (alignment, row length, image height, skips, the unpack buffer binding) is
@@ -664,7 +664,9 @@ enum {
     OVERCAST_LIGHTING_GIVEN_OCTAVE_ECCENTRICITY = 1 << 6,
     OVERCAST_LIGHTING_GIVEN_SUN_IRRADIANCE = 1 << 7,   /* all three channels */
     OVERCAST_LIGHTING_GIVEN_AMBIENT_SKY = 1 << 8,      /* all three channels */
-    OVERCAST_LIGHTING_GIVEN_GROUND_ALBEDO = 1 << 9
+    OVERCAST_LIGHTING_GIVEN_GROUND_ALBEDO = 1 << 9,
+    OVERCAST_LIGHTING_GIVEN_MAX_CLOUD_TEXELS = 1 << 10, /* 0 with it: no cap */
+    OVERCAST_LIGHTING_GIVEN_LOD_DISTANCE = 1 << 11      /* 0 with it: no level of detail */
 };
 
 /* How clouds are lit and marched. Zero-initialise; every zero field takes the value of the
@@ -711,7 +713,21 @@ typedef struct overcast_lighting {
                                        where the highest layer's top meets the horizon seen
                                        from the camera (nothing beyond it can be seen) */
     double render_scale;            /* cloud resolution relative to the viewport, 0.1..1;
-                                       default 0.5 */
+                                       default 1 */
+    int march_interleave;           /* reduced-rate marching, b = 1, 2 or 4: each frame marches
+                                       one texel of every b x b block of the cloud texture (all,
+                                       1/4, 1/16 of them, in the 4 x 4 Bayer order) and the
+                                       TAA rebuilds the rest from the window (overcast_temporal);
+                                       default 4 (low: 2, high and seed: 1) */
+    double max_cloud_texels;        /* the cloud texture holds at most this many texels: the
+                                       render scale is lowered to fit (a 4K or 1080p view gets
+                                       upsampled clouds at a bounded cost and memory); 0..2^26;
+                                       default 921600 = 1280 x 720 (low: 640 x 360; high and
+                                       seed: no cap, as 0 with its flag) */
+    double lod_distance_m;          /* level of detail: a sample farther than this from the
+                                       camera skips the detail erosion and takes half the light
+                                       steps; 0..1e7 m, 0 never (the presets' default: the
+                                       benchmark's chart did not show it worth its error) */
     unsigned given;                 /* OVERCAST_LIGHTING_GIVEN_* flags */
 } overcast_lighting;
 
@@ -767,7 +783,10 @@ typedef enum overcast_taa_mode {
 
 typedef struct overcast_temporal {
     overcast_taa_mode mode;
-    int window;                     /* N, frames, 1..16; default 8 (the seed's) */
+    int window;                     /* N, frames, 1..32; default 8 (the seed's) marching every
+                                       texel, 16 at march interleave 2, 32 at 4 (each texel is
+                                       marched once every b^2 frames: the window holds
+                                       M = max(1, N / b^2) visits of it, M b^2 frames) */
     double cut_distance_m;          /* a camera jump this far in one frame resets the history;
                                        1..1e7; default 1000 (a jet at 600 m/s moves 20 m per
                                        frame at 30 Hz) */
@@ -783,7 +802,7 @@ typedef struct overcast_temporal {
 
 /* Sets the temporal anti-aliasing; NULL restores the defaults. A new mode or window resets
  * the history. Returns OVERCAST_OK or OVERCAST_INVALID_ARGUMENT naming the field
- * ("temporal.window = 40: must be 1..16"), then nothing changes. No GL calls. */
+ * ("temporal.window = 40: must be 1..32"), then nothing changes. No GL calls. */
 OVERCAST_API overcast_status overcast_set_temporal(overcast_sky *sky,
                                                    const overcast_temporal *temporal);
 
@@ -797,8 +816,8 @@ OVERCAST_API void overcast_reset_history(overcast_sky *sky);
  * framebuffer. The first call at a viewport size (times the render scale) creates the cloud
  * textures for it; every later call allocates nothing and creates no GL object.
  * GL state: changes, and restores (GL STATE CONTRACT), the current program, texture units
- * 0..9 (on each one target: 3D on 0 and 1, 2D array on 4, 7 and 8, 2D on the others; and its
- * sampler binding) and the active texture unit, image units 0..1, uniform buffer bindings
+ * 0..11 (on each one target: 3D on 0 and 1, 2D array on 4, 7, 8, 10 and 11, 2D on the
+ * others; and its sampler binding) and the active texture unit, image units 0..1, uniform buffer bindings
  * 0..3 and the generic uniform buffer binding.
  * Returns OVERCAST_OK, OVERCAST_INVALID_ARGUMENT (bad view: the message names the field; a
  * depth texture GL does not know), OVERCAST_GL_ERROR (cloud textures that cannot be created).
@@ -832,9 +851,28 @@ OVERCAST_API overcast_status overcast_render(overcast_sky *sky, const overcast_v
  * OVERCAST_INVALID_ARGUMENT (bad view, named). */
 OVERCAST_API overcast_status overcast_prepare(overcast_sky *sky, const overcast_view *view);
 
+/* The GPU memory a sky holds, by resource, in bytes (texture sizes from their dimensions and
+ * formats, mip chains included; what a driver adds for alignment is not known to it). */
+typedef struct overcast_memory {
+    size_t noise_bytes;             /* the tileable noise: 128^3 and 32^3 RGBA8, 128^2 curl */
+    size_t maps_bytes;              /* coverage and type maps (512^2 x 4 RGBA16F), profiles */
+    size_t weather_map_bytes;       /* the weather map (256^2 x 10 RGBA16F), made at the first
+                                       frame with mapped weather; 0 before */
+    size_t taa_window_bytes;        /* the TAA ring: N frames of the cloud target over the
+                                       march interleave, RGBA16F + R32F */
+    size_t cloud_textures_bytes;    /* the result and its distance, RGBA16F + R32F */
+    size_t other_bytes;             /* blue noise, uniform blocks */
+    size_t total_bytes;
+} overcast_memory;
+
+/* Fills `out` with the memory in use now (the cloud textures exist after the first render at
+ * a size). Returns OVERCAST_OK, or OVERCAST_INVALID_ARGUMENT for a NULL sky or out. No GL
+ * calls. */
+OVERCAST_API overcast_status overcast_get_memory(const overcast_sky *sky, overcast_memory *out);
+
 /* The cloud textures of the last overcast_render_clouds (or overcast_render), for a host that
  * composites itself:
- * `radiance` (GL_TEXTURE_2D RGBA32F, after the temporal anti-aliasing: linear premultiplied
+ * `radiance` (GL_TEXTURE_2D RGBA16F, after the temporal anti-aliasing: linear premultiplied
  * radiance in RGB, transmittance in A; sample it with texelFetch or a nearest/linear sampler
  * where the context filters float textures) and `distance` (R32F: the current frame's
  * transmittance-weighted mean distance to the clouds in metres, 0 where the sky is clear),

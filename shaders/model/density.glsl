@@ -43,6 +43,7 @@ layout(binding = OVC_UNIT_NOISE_CURL) uniform highp sampler2D ovc_noise_curl;
 layout(binding = OVC_UNIT_PROFILE) uniform highp sampler2D ovc_profile;
 layout(binding = OVC_UNIT_MAPS) uniform highp sampler2DArray ovc_maps;
 layout(binding = OVC_UNIT_WEATHER_MAP) uniform highp sampler2DArray ovc_weather_map;
+layout(binding = OVC_UNIT_MAPS_MAX) uniform highp sampler2DArray ovc_maps_max;
 
 // Altitude above the anchor sphere and the foot's tangent-plane coordinates of offset o.
 float cloud_altitude(vec3 o, out vec2 foot)
@@ -78,6 +79,37 @@ vec2 layer_field(int i, vec2 foot)
     vec2 moved = foot - ovc_layer[i].map_drift_m;
     return textureLod(ovc_maps, vec3(moved / (2.0 * ovc_layer[i].map_half_m) + 0.5,
                                      float(ovc_layer[i].map_layer)), 0.0).rg;
+}
+
+// Empty-space skipping (model/maps_max.comp.glsl): how far a ray from offset o along the unit
+// direction d (anchor axes) may skip in shaped layer i because the 2 km coverage cell under
+// it holds no cloud (its largest field value is <= the layer's threshold, so kappa is 0 in
+// all of it), i.e. the distance until its foot leaves that cell; 0 where the cell may hold
+// cloud. The foot moves with the horizontal part of d to within altitude / R (0.2 % at
+// 13 km) and the cell's border of one map texel (500 m) covers more than that over a cell.
+// Cells follow the maps' mirrored wrap beyond their 256 km.
+float layer_empty_run(int i, vec3 o, vec3 d)
+{
+    float c = ovc_layer[i].coverage;
+    if (ovc_layer[i].uniform_slab != 0 || c >= 1.0)
+        return 0.0;
+    vec2 foot;
+    cloud_altitude(o, foot);
+    float extent = 2.0 * ovc_layer[i].map_half_m, n = float(OVC_MAPS_CELLS);
+    vec2 at = ((foot - ovc_layer[i].map_drift_m) / extent + 0.5) * n; // in cells
+    vec2 cell = floor(at);
+    vec2 m = mod(cell, 2.0 * n);
+    m = mix(m, 2.0 * n - 1.0 - m, step(n, m)); // the mirrored wrap
+    float top = texelFetch(ovc_maps_max, ivec3(ivec2(m), ovc_layer[i].map_layer), 0).r;
+    if (c > 0.0 && top > ovc_layer[i].threshold)
+        return 0.0;
+    vec2 v = d.xy / extent * n; // cells per metre along the ray
+    vec2 run = vec2(3.0e38);
+    if (v.x > 1e-12) run.x = (cell.x + 1.0 - at.x) / v.x;
+    if (v.x < -1e-12) run.x = (cell.x - at.x) / v.x;
+    if (v.y > 1e-12) run.y = (cell.y + 1.0 - at.y) / v.y;
+    if (v.y < -1e-12) run.y = (cell.y - at.y) / v.y;
+    return min(run.x, run.y);
 }
 
 // Coverage edge kappa where the field is u, for coverage c and threshold theta (0 where the

@@ -13,12 +13,16 @@
 // (exact in float at Earth radius). Steps: dt(t) = dt0 (1 + t / D), dt0 the layer's thickness
 // over `march.y` (steps), D = `target.w` (the distance at which the step has doubled), each
 // segment capped at 4 x steps samples by lengthening all its steps alike. TAA (the seed's
-// unified TAA): the ray leaves from the pixel's blue-noise offset plus frame k's N-rooks
-// offset; each primary and light step samples inside frame segment k mod N of N, where the
-// pixel's blue noise (shifted per frame) says; module/src/temporal/temporal.c combines the frames. Cheap march: outside cloud, samples stride two
+// unified TAA): the ray leaves from the pixel's blue-noise offset plus the N-rooks offset of
+// the texel's visit v; each primary and light step samples inside frame segment v mod M of M,
+// where the pixel's blue noise (shifted per frame) says (M: visits of a texel in the window);
+// under reduced-rate marching (interleave b > 1) a frame marches one texel of every b x b
+// block, the one its block_offset names, into a ring layer of the target's size over b; module/src/temporal/temporal.c combines the frames. Cheap march: outside cloud, samples stride two
 // steps and skip the detail erosion (cloud_density_cheap, the seed's "cloud test"); a hit
 // steps back to the stride's start and marches it with full samples, and 4 empty full samples
-// in a row return to the cheap march. The march ends at the planet's surface, at the host's
+// in a row return to the cheap march. Empty-space skipping: a cheap step whose 2 km coverage
+// cell holds no cloud (density.glsl layer_empty_run) jumps to where the ray leaves that cell
+// (plain layers; a layer of coverage 0 is not marched at all, shells.glsl). The march ends at the planet's surface, at the host's
 // depth, at `march.x`, or once T < 0.005 (early exit, which then sets T = 0).
 // Light: per sample with cloud, `march.z` samples toward the sun of lengths l0 g^k (g the
 // growth, 2 by default) give tau; l0 is lengthened where the steps would end inside the
@@ -133,11 +137,10 @@ float shaped_reach(vec3 o)
     return ray_sphere_hit(tt) ? max(tt.y, 0.0) : 0.0;
 }
 
-float optical_depth_to_sun(vec3 o, float jitter)
+float optical_depth_to_sun(vec3 o, float jitter, int n)
 {
     vec3 l = ovc_render.sun_dir;
     float tau = uniform_depth_to_sun(o), s = 0.0, step_len = ovc_render.light_step_m;
-    int n = ovc_render.light_steps;
     // The steps reach out of the shaped layers: where l0 (g^n - 1) / (g - 1) falls short of
     // the way out (a low sun), every step is lengthened alike.
     float g = ovc_render.light_step_growth;
@@ -179,10 +182,15 @@ float depth_probe(vec3 o, vec3 dir, float length)
 
 void main()
 {
-    ivec2 ij = ivec2(gl_GlobalInvocationID.xy);
+    // Reduced-rate marching: ring texel `texel` is the block_offset texel of the b x b block
+    // `texel` of the cloud target (a block past the target's edge marches its edge texel, so
+    // every ring texel holds a nearby value).
+    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
     ivec2 size = ivec2(ovc_render.target_size);
-    if (ij.x >= size.x || ij.y >= size.y)
+    int b = ovc_render.interleave;
+    if (texel.x * b >= size.x || texel.y * b >= size.y)
         return;
+    ivec2 ij = min(texel * b + ovc_render.block_offset, size - 1);
     // The seed's pixel-area TAA: the ray starts at the pixel's blue-noise offset shifted by
     // this frame's N-rooks offset (toroidally: still one sample per row and column).
     vec4 noise = pixel_noise(ij);
@@ -232,6 +240,14 @@ void main()
             vec3 o = ts * d;
             int layer;
             if (!full) {
+#if !OVC_WEATHER_MAPPED
+                // Empty-space skipping: past a coverage cell without cloud in one step.
+                float run = layer_empty_run(seg_layer, t * d, d);
+                if (run > 0.0) {
+                    t = min(t + run + 1.0, t1);
+                    continue;
+                }
+#endif
                 // The cloud test: a cheap sample over a long stride; on a hit, step back to
                 // the stride's start and march it with full samples.
                 if (cloud_density_cheap(o, layer) > 0.0) {
@@ -242,8 +258,11 @@ void main()
                 }
                 continue;
             }
+            // Level of detail: far samples skip the detail erosion and take half the light
+            // steps (lod_distance_m; 0 never).
+            bool far = ovc_render.lod_distance_m > 0.0 && ts > ovc_render.lod_distance_m;
             float sigma_t, f;
-            float density = cloud_density_full(o, true, true, layer, sigma_t, f);
+            float density = cloud_density_full(o, true, !far, layer, sigma_t, f);
             t += dt;
             if (density <= 0.0 || layer < 0) {
                 if (!uniform_layer && ++empty >= OVC_EMPTY_TO_CHEAP)
@@ -251,7 +270,9 @@ void main()
                 continue;
             }
             empty = 0;
-            float tau = ovc_render.sun_visible != 0 ? optical_depth_to_sun(o, light_jitter) : 1e4;
+            int light_n = far ? max(1, ovc_render.light_steps / 2) : ovc_render.light_steps;
+            float tau = ovc_render.sun_visible != 0 ? optical_depth_to_sun(o, light_jitter, light_n)
+                                                    : 1e4;
             vec3 light;
             if (ovc_render.ms_model == OVC_MS_OCTAVES) {
                 light = sun_octaves(u, tau) + ambient_light(f);
@@ -290,6 +311,6 @@ void main()
     if (transmittance <= OVC_T_MIN)
         transmittance = 0.0;
     float covered = 1.0 - transmittance;
-    imageStore(u_radiance, ij, vec4(radiance, transmittance));
-    imageStore(u_distance, ij, vec4(covered > 1e-4 ? distance_sum / covered : 0.0));
+    imageStore(u_radiance, texel, vec4(radiance, transmittance));
+    imageStore(u_distance, texel, vec4(covered > 1e-4 ? distance_sum / covered : 0.0));
 }

@@ -48,7 +48,11 @@ layout(std140, binding = OVC_UBO_RENDER) uniform OvcRender {
     vec2 taa_noise_phase;      // this frame's shifts of the blue noise, primary and light march
                                // (R2 sequence, formed in double on the CPU)
     int ms_model;              // OVC_MS_*: octaves, two-stream, two-stream with the series
-    float pad2;
+    int interleave;            // b: one texel of each b x b block is marched per frame
+    ivec2 block_offset;        // which one, 0..b-1
+    float lod_distance_m;      // beyond it a sample skips the detail erosion and takes half
+                               // the light steps (0: never), m
+    int pad1;
 } ovc_render;
 
 vec4 octave_params()

@@ -1,7 +1,8 @@
 // shells.glsl - the pieces of a ray inside the cloud layers' shells: for each layer, the
 // interval inside its top sphere (radius R + top) minus the interval inside its base sphere
 // (R + base), both concentric with the anchor sphere: up to two pieces per layer, from
-// ray_sphere.glsl (exact in float at Earth radius), clipped to [0, t_end] and sorted by start.
+// ray_sphere.glsl (exact in float at Earth radius), clipped to [0, t_end] and sorted by start;
+// layers that hold no cloud give none.
 // The ray starts at a point of height h above the anchor sphere whose "up" (unit, from the
 // sphere's centre) is `up`, in direction d (unit, anchor axes). Units: metres.
 
@@ -17,6 +18,13 @@ int shell_segments(vec3 d, vec3 up, float h, float t_end, out vec2 seg[OVC_MAX_S
     float r = ovc_frame.planet_radius_m;
     int count = 0;
     for (int i = 0; i < ovc_layer_count; i++) {
+#if !OVC_WEATHER_MAPPED
+        // Empty-space skipping, a whole layer: a shaped layer of coverage 0 has no density
+        // anywhere (coverage_kappa is 0), so its shell is not marched at all. (Mapped slots
+        // without a cloudy texel are left out of the block on the CPU.)
+        if (ovc_layer[i].uniform_slab == 0 && ovc_layer[i].coverage <= 0.0)
+            continue;
+#endif
         float base = ovc_layer[i].base_m, top = ovc_layer[i].top_m;
         vec2 tt = ray_sphere(d, up, h - top, r + top);
         if (!ray_sphere_hit(tt) || tt.y <= 0.0)

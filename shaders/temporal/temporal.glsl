@@ -24,6 +24,9 @@ struct OvcTaaFrame {
     int same_view;          // 1: frame j saw this very view
     vec3 camera_delta_m;    // this camera - frame j's camera, current anchor axes, m
     float pad0;
+    ivec2 block_offset;     // the texel of each b x b block that frame j marched
+    int pad1;
+    int pad2;
 };
 
 layout(std140, binding = OVC_UBO_TEMPORAL) uniform OvcTemporal {
@@ -33,8 +36,8 @@ layout(std140, binding = OVC_UBO_TEMPORAL) uniform OvcTemporal {
     int window;             // N
     int current_layer;      // the ring layer of this frame
     int mode;               // OVC_TAA_*
-    int pad0;
-    int pad1;
+    int interleave;         // b: a ring texel is the marched texel of a b x b block
+    int all_same_view;      // 1: every frame of the window saw this very view
     vec4 wind_speed_mps;    // the wind of each cloud layer of OvcLayers, m/s
 } ovc_temporal;
 

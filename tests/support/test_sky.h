@@ -24,6 +24,7 @@ static inline overcast_status test_sky_frame(overcast_sky *sky, const overcast_v
  * model's textures. */
 static inline void test_bind_model(const overcast_sky *sky, GLuint frame_ubo)
 {
+    ovc_sky_upload((overcast_sky *)sky); /* the layers block, as a frame would */
     glBindBufferBase(GL_UNIFORM_BUFFER, OVC_UBO_FRAME, frame_ubo);
     ovc_model_bind(&sky->model);
 }

@@ -63,7 +63,7 @@ overcast_status overcast_truth_render_orders(overcast_sky *sky, const overcast_v
     s = ovc_program_build(&env, "truth/reference.comp.glsl", NULL, &program);
     if (s == OVERCAST_OK) {
         /* The scene as a still frame of this view sees it (the tracer jitters itself). */
-        const ovc_jitter still = {{0.5f, 0.5f}, 0, 1, {0.0f, 0.0f}};
+        const ovc_jitter still = {{0.5f, 0.5f}, 0, 1, {0.0f, 0.0f}, 1, {0, 0}};
         double sun[2];
         ovc_sky_sun_at(sky, f.latitude_deg, f.longitude_deg, sun);
         ovc_sky_scene(sky, &f, view, w, h, &still, sun);

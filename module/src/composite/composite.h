@@ -22,7 +22,7 @@ void ovc_composite_destroy(ovc_composite *c);
  * OVC_GL_DRAW). */
 overcast_status ovc_composite_check_target(GLuint framebuffer, overcast_message *msg);
 
-/* Draws `clouds` (RGBA32F: premultiplied radiance, transmittance) over the bound draw
+/* Draws `clouds` (RGBA16F: premultiplied radiance, transmittance) over the bound draw
  * framebuffer within `viewport`. */
 void ovc_composite_draw(const ovc_composite *c, GLuint clouds, const int viewport[4]);
 

@@ -87,13 +87,16 @@ _Static_assert(offsetof(ovc_frame_block, camera_anchor_m) == 224, "std140 OvcFra
 _Static_assert(sizeof(ovc_frame_block) == 240, "std140 OvcFrame");
 
 /* Where this frame samples (the seed's unified TAA; temporal.c chooses it, the cloud pass
- * uses it): the pixel-area offset of the N-rooks set, the volumetric frame segment, and the
- * blue noise's shifts. */
+ * uses it): the pixel-area offset of the N-rooks set, the volumetric frame segment, the
+ * blue noise's shifts, and under reduced-rate marching the texel of every interleave x
+ * interleave block that this frame marches. */
 typedef struct ovc_jitter {
-    float rooks[2];         /* this frame's N-rooks offset, 0..1 */
-    int segment;            /* k mod N */
-    int window;             /* N (1 without TAA) */
+    float rooks[2];         /* this texel visit's N-rooks offset, 0..1 */
+    int segment;            /* visit v mod M */
+    int window;             /* M: visits of each texel in the window (1 without TAA) */
     float noise_phase[2];   /* R2-sequence shifts of the blue noise, primary and light march */
+    int interleave;         /* b: 1 marches every texel, 2 one in 4, 4 one in 16 */
+    int offset[2];          /* the texel of each b x b block marched this frame, 0..b-1 */
 } ovc_jitter;
 
 /* Lays the frame constants out as the uniform block. */

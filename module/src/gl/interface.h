@@ -31,21 +31,22 @@
 #define OVC_UNIT_TAA_DISTANCE_RING 8 /* sampler2DArray: the TAA window's cloud distance */
 #define OVC_UNIT_CLOUDS 9            /* sampler2D: the resolved clouds (the composite) */
 #define OVC_UNIT_WEATHER_MAP 10      /* sampler2DArray: the geographic weather map, 2 generations */
-#define OVC_UNIT_COUNT 11
+#define OVC_UNIT_MAPS_MAX 11         /* sampler2DArray: the maps' coarse max-coverage cells */
+#define OVC_UNIT_COUNT 12
 
 /* ---- image units (each program binds its own; values may repeat across programs) --------- */
 #define OVC_IMAGE_CLOUD_RADIANCE 0   /* rgba16f image2D: the cloud pass's radiance */
 #define OVC_IMAGE_CLOUD_DISTANCE 1   /* r32f image2D: the cloud pass's distance */
-#define OVC_IMAGE_TAA_OUTPUT 0       /* rgba32f image2D: the resolved radiance */
+#define OVC_IMAGE_TAA_OUTPUT 0       /* rgba16f image2D: the resolved radiance */
 #define OVC_IMAGE_TAA_DISTANCE 1     /* r32f image2D: this frame's distance */
 #define OVC_IMAGE_NOISE 0            /* rgba8 image3D or image2D: a noise texture being made */
-#define OVC_IMAGE_MAPS 0             /* rgba16f image2DArray: the maps being made */
+#define OVC_IMAGE_MAPS 0             /* rgba16f image2DArray: the maps (or their cells) being made */
 #define OVC_IMAGE_DEBUG 0            /* rgba32f image2D: a debug slice */
 #define OVC_IMAGE_COUNT 2
 
 /* ---- sizes ----------------------------------------------------------------------------------- */
 #define OVC_MAX_LAYERS 4             /* equals OVERCAST_MAX_LAYERS (checked in C) */
-#define OVC_TAA_MAX_FRAMES 16        /* the largest TAA window */
+#define OVC_TAA_MAX_FRAMES 32        /* the largest TAA window */
 #define OVC_MAX_LIGHT_STEPS 64       /* samples toward the sun, at most */
 #define OVC_PROFILE_ROWS 8           /* rows of the height-gradient table */
 #define OVC_PROFILE_SAMPLES 128      /* height samples per row */
@@ -57,6 +58,9 @@
 #define OVC_NOISE_CURL_SIZE 128
 #define OVC_CALIBRATION_STEPS 16     /* the coverage calibration's steps (model.h) */
 #define OVC_WMAP_GEN_LAYERS 5        /* weather map texture layers per generation */
+#define OVC_MAP_SIZE 512             /* coverage/type map texels per side (model.h) */
+#define OVC_MAPS_CELL 4              /* map texels per side of a max-coverage cell (2 km) */
+#define OVC_MAPS_CELLS 128           /* cells per side: OVC_MAP_SIZE / OVC_MAPS_CELL */
 
 /* ---- periods of the world-anchored coordinates, metres ------------------------------------- */
 #define OVC_NOISE_PERIOD_M 8192.0    /* the base noise tile */

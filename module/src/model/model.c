@@ -130,6 +130,15 @@ static overcast_status maps_texture(ovc_core *core, GLuint *out)
                          "the coverage maps", out);
 }
 
+_Static_assert(OVC_MAPS_CELLS * OVC_MAPS_CELL == OVC_MAP_SIZE, "interface.h: map cells");
+
+/* The maps' max-coverage cells (maps_max.comp.glsl), read with texelFetch. */
+static overcast_status maps_max_texture(ovc_core *core, GLuint *out)
+{
+    return array_texture(core, OVC_UNIT_MAPS_MAX, OVC_MAPS_CELLS, OVC_MAX_LAYERS,
+                         GL_MIRRORED_REPEAT, "the coverage cells", out);
+}
+
 /* The weather map: two generations of OVC_WMAP_LAYERS layers, repeating (the window is
  * toroidal). */
 static overcast_status weather_map_texture(ovc_core *core, GLuint *out)
@@ -162,8 +171,12 @@ overcast_status ovc_model_create(ovc_model *m, ovc_core *core, const ovc_shader_
     for (int i = 0; s == OVERCAST_OK && i < U_COUNT; i++)
         m->weather_uniforms[i] = glGetUniformLocation(m->weather_program,
                                                       weather_uniform_names[i]);
+    if (s == OVERCAST_OK)
+        s = ovc_program_build(env, "model/maps_max.comp.glsl", NULL, &m->maps_max_program);
+    if (s == OVERCAST_OK)
+        m->maps_max_layer = glGetUniformLocation(m->maps_max_program, "u_layer");
     ovc_gl_scope scope = {0};
-    scope.units = 1u << OVC_UNIT_PROFILE | 1u << OVC_UNIT_MAPS;
+    scope.units = 1u << OVC_UNIT_PROFILE | 1u << OVC_UNIT_MAPS | 1u << OVC_UNIT_MAPS_MAX;
     scope.uniform_buffers = 1u << OVC_UBO_LAYERS;
     scope.groups = OVC_GL_PIXELS;
     ovc_gl_guard guard;
@@ -172,11 +185,8 @@ overcast_status ovc_model_create(ovc_model *m, ovc_core *core, const ovc_shader_
         s = profile_texture(core, &m->profile);
     if (s == OVERCAST_OK)
         s = maps_texture(core, &m->maps);
-    if (s == OVERCAST_OK) {
-        glGenBuffers(1, &m->layers_ubo);
-        glBindBufferBase(GL_UNIFORM_BUFFER, OVC_UBO_LAYERS, m->layers_ubo);
-        glBufferData(GL_UNIFORM_BUFFER, sizeof(ovc_layers_block), NULL, GL_DYNAMIC_DRAW);
-    }
+    if (s == OVERCAST_OK)
+        s = maps_max_texture(core, &m->maps_max);
     ovc_gl_guard_end(&guard);
     ovc_noise noise;
     if (s == OVERCAST_OK)
@@ -193,14 +203,14 @@ overcast_status ovc_model_create(ovc_model *m, ovc_core *core, const ovc_shader_
 
 void ovc_model_destroy(ovc_model *m)
 {
-    GLuint textures[6] = {m->noise_base, m->noise_detail, m->noise_curl, m->profile, m->maps,
-                          m->weather_map};
+    GLuint textures[7] = {m->noise_base, m->noise_detail, m->noise_curl, m->profile, m->maps,
+                          m->weather_map, m->maps_max};
     ovc_wmap_destroy(&m->wmap);
-    for (int i = 0; i < 6; i++)
+    if (m->maps_max_program)
+        glDeleteProgram(m->maps_max_program);
+    for (int i = 0; i < 7; i++)
         if (textures[i])
             glDeleteTextures(1, &textures[i]);
-    if (m->layers_ubo)
-        glDeleteBuffers(1, &m->layers_ubo);
     if (m->weather_program)
         glDeleteProgram(m->weather_program);
     memset(m, 0, sizeof *m);
@@ -393,6 +403,15 @@ static void make_maps(ovc_model *m, const ovc_weather *weather, const ovc_anchor
         glDispatchCompute(OVC_MAP_SIZE / OVC_GROUP_SIDE, OVC_MAP_SIZE / OVC_GROUP_SIDE, 1);
     }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    /* Each layer's max-coverage cells, from the maps just made. */
+    glUseProgram(m->maps_max_program);
+    ovc_gl_bind_unit(OVC_UNIT_MAPS, 0, m->maps);
+    glBindImageTexture(OVC_IMAGE_MAPS, m->maps_max, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    for (int k = 0; k < n; k++) {
+        glUniform1i(m->maps_max_layer, k);
+        glDispatchCompute(OVC_MAPS_CELLS / OVC_GROUP_SIDE, OVC_MAPS_CELLS / OVC_GROUP_SIDE, 1);
+    }
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 }
 
 /* Uploads what the weather map changed this frame (creating its texture the first time). */
@@ -475,20 +494,18 @@ bool ovc_model_update(ovc_model *m, ovc_core *core, const ovc_weather *weather,
         m->maps_version = weather->version;
         m->maps_valid = true;
     }
-    glBindBuffer(GL_UNIFORM_BUFFER, m->layers_ubo);
-    glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof m->block, &m->block);
-    return changed;
+    return changed; /* the sky uploads the block with the frame's others (ovc_sky_upload) */
 }
 
 void ovc_model_bind(const ovc_model *m)
 {
-    glBindBufferBase(GL_UNIFORM_BUFFER, OVC_UBO_LAYERS, m->layers_ubo);
     ovc_gl_bind_unit(OVC_UNIT_NOISE_BASE, 0, m->noise_base);
     ovc_gl_bind_unit(OVC_UNIT_NOISE_DETAIL, 0, m->noise_detail);
     ovc_gl_bind_unit(OVC_UNIT_NOISE_CURL, 0, m->noise_curl);
     ovc_gl_bind_unit(OVC_UNIT_PROFILE, 0, m->profile);
     ovc_gl_bind_unit(OVC_UNIT_MAPS, 0, m->maps);
     ovc_gl_bind_unit(OVC_UNIT_WEATHER_MAP, 0, m->weather_map);
+    ovc_gl_bind_unit(OVC_UNIT_MAPS_MAX, 0, m->maps_max);
 }
 
 void ovc_model_scope(const ovc_model *m, const ovc_weather *weather, ovc_gl_scope *scope)
@@ -498,7 +515,7 @@ void ovc_model_scope(const ovc_model *m, const ovc_weather *weather, ovc_gl_scop
     scope->uniform_buffers |= 1u << OVC_UBO_LAYERS;
     for (int u = OVC_UNIT_NOISE_BASE; u <= OVC_UNIT_MAPS; u++)
         scope->units |= 1u << u;
-    scope->units |= 1u << OVC_UNIT_WEATHER_MAP;
+    scope->units |= 1u << OVC_UNIT_WEATHER_MAP | 1u << OVC_UNIT_MAPS_MAX;
     /* The weather map's uploads set the unpack state. */
     if (ovc_weather_state_mapped(weather->state) || ovc_wmap_active(&m->wmap))
         scope->groups |= OVC_GL_PIXELS;

@@ -15,7 +15,6 @@
 
 /* Map texels per side and their size: 512 x 500 m covers 256 km around the anchor, the
  * distance at which a layer at 2 km meets the horizon seen from 3 km. */
-#define OVC_MAP_SIZE 512
 #define OVC_MAP_TEXEL_M 500.0
 
 /* Standard deviation of the coverage field F (weather_map.comp.glsl) over the sphere,
@@ -110,9 +109,12 @@ typedef struct ovc_model {
     GLuint noise_curl;      /* 2D, 128^2 RGBA8: curl vectors */
     GLuint profile;         /* 2D, 128 x 8 R16F: the height-gradient table (clouds.h) */
     GLuint maps;            /* 2D array, 512^2 x 4 RGBA16F: coverage (R), type (G) per layer */
+    GLuint maps_max;        /* 2D array, 128^2 x 4 RGBA16F: each 2 km cell's largest coverage
+                               field value (R), for empty-space skipping */
+    GLuint maps_max_program; /* model/maps_max.comp.glsl */
+    GLint maps_max_layer;   /* its u_layer */
     GLuint weather_map;     /* 2D array, 256^2 x 10 RGBA16F: the weather map's generations,
                                made at the first frame with mapped weather (0 before) */
-    GLuint layers_ubo;      /* the OvcLayers block */
     GLuint weather_program; /* model/weather_map.comp.glsl */
     GLint weather_uniforms[10];
     uint32_t seed;

@@ -31,17 +31,20 @@ typedef struct ovc_preset {
     overcast_phase phase;
     double g, g2, lobe_weight, draine_alpha;
     double render_scale;
+    int interleave;
+    double max_texels;
+    double lod_distance_m;
 } ovc_preset;
 
 static const ovc_preset presets[4] = {
     /* low */ {48, 6000.0, 300000.0, 6, 40.0, 1.8, OVERCAST_MS_TWO_STREAM_SERIES, 4, 0.5, 0.65,
-               0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5},
+               0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5, 2, 230400.0, 0.0},
     /* balanced */ {96, 8000.0, 300000.0, 12, 30.0, 1.4, OVERCAST_MS_TWO_STREAM_SERIES, 8, 0.5,
-                    0.65, 0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 0.5},
+                    0.65, 0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 1.0, 4, 921600.0, 0.0},
     /* high */ {192, 16000.0, 300000.0, 24, 20.0, 1.2, OVERCAST_MS_TWO_STREAM_SERIES, 8, 0.5, 0.65,
-                0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 1.0},
+                0.5, OVERCAST_PHASE_JENDERSIE_DEON, 0.8, -0.3, 0.25, 27.113694, 1.0, 1, 0.0, 0.0},
     /* seed */ {36, 1e8, 50000.0, 10, 19.6, 1.0, OVERCAST_MS_OCTAVES, 8, 0.59, 0.84, 1.0,
-                OVERCAST_PHASE_HG_DRAINE, 0.59, 0.69, 0.057, 27.11369, 1.0},
+                OVERCAST_PHASE_HG_DRAINE, 0.59, 0.69, 0.057, 27.11369, 1.0, 1, 0.0, 0.0},
 };
 
 _Static_assert(OVERCAST_MS_OCTAVES == OVC_MS_OCTAVES, "interface.h: OVC_MS_OCTAVES");
@@ -74,7 +77,9 @@ overcast_status ovc_lighting_resolve(overcast_quality quality, const overcast_li
                            OVERCAST_LIGHTING_GIVEN_OCTAVE_ECCENTRICITY |
                            OVERCAST_LIGHTING_GIVEN_SUN_IRRADIANCE |
                            OVERCAST_LIGHTING_GIVEN_AMBIENT_SKY |
-                           OVERCAST_LIGHTING_GIVEN_GROUND_ALBEDO;
+                           OVERCAST_LIGHTING_GIVEN_GROUND_ALBEDO |
+                           OVERCAST_LIGHTING_GIVEN_MAX_CLOUD_TEXELS |
+                           OVERCAST_LIGHTING_GIVEN_LOD_DISTANCE;
     if (l.given & ~known)
         return ovc_message_set(msg, OVERCAST_INVALID_ARGUMENT,
                                "lighting.given = 0x%x: bits 0x%x are no "
@@ -111,6 +116,11 @@ overcast_status ovc_lighting_resolve(overcast_quality quality, const overcast_li
     DEFAULT(light_step_growth, p->light_step_growth);
     DEFAULT(max_distance_m, p->max_distance_m);
     DEFAULT(render_scale, p->render_scale);
+    DEFAULT(march_interleave, p->interleave);
+    if (!(l.given & OVERCAST_LIGHTING_GIVEN_MAX_CLOUD_TEXELS) && l.max_cloud_texels == 0)
+        l.max_cloud_texels = p->max_texels;
+    if (!(l.given & OVERCAST_LIGHTING_GIVEN_LOD_DISTANCE) && l.lod_distance_m == 0)
+        l.lod_distance_m = p->lod_distance_m;
 #undef DEFAULT
 #undef DEFAULT_UNLESS_GIVEN
     const double *sun = l.sun_irradiance, *sky = l.ambient_sky;
@@ -149,7 +159,13 @@ overcast_status ovc_lighting_resolve(overcast_quality quality, const overcast_li
     RANGE(step_growth_m, 100.0, 1e8)
     RANGE(max_distance_m, 100.0, 2e6)
     RANGE(render_scale, 0.1, 1.0)
+    RANGE(max_cloud_texels, 0.0, 67108864.0)
+    RANGE(lod_distance_m, 0.0, 1e7)
 #undef RANGE
+    if (l.march_interleave != 1 && l.march_interleave != 2 && l.march_interleave != 4)
+        return ovc_message_set(msg, OVERCAST_INVALID_ARGUMENT,
+                               "lighting.march_interleave = %d: must be 1, 2 or 4",
+                               l.march_interleave);
     l.given = known; /* every field now holds what is meant, 0 included */
     *out = l;
     return OVERCAST_OK;
@@ -174,11 +190,6 @@ overcast_status ovc_render_create(ovc_render *r, const ovc_shader_env *env,
         r->clouds_program[0] = 0;
         return s; /* the loader has put the reason in env->msg and the log */
     }
-    /* glBufferData without a bound buffer is an error: the generic binding it changes is
-     * the caller's guard's. */
-    glGenBuffers(1, &r->ubo);
-    glBindBuffer(GL_UNIFORM_BUFFER, r->ubo);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof r->block, NULL, GL_DYNAMIC_DRAW);
     glGenSamplers(1, &r->depth_sampler);
     glSamplerParameteri(r->depth_sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glSamplerParameteri(r->depth_sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -191,8 +202,6 @@ void ovc_render_destroy(ovc_render *r)
     for (int v = 0; v < 2; v++)
         if (r->clouds_program[v])
             glDeleteProgram(r->clouds_program[v]);
-    if (r->ubo)
-        glDeleteBuffers(1, &r->ubo);
     if (r->depth_sampler)
         glDeleteSamplers(1, &r->depth_sampler);
     memset(r, 0, sizeof *r);
@@ -201,8 +210,13 @@ void ovc_render_destroy(ovc_render *r)
 void ovc_render_target_size(const ovc_render *r, const int viewport[4], int *width,
                             int *height)
 {
-    int w = (int)lrint(viewport[2] * r->lighting.render_scale);
-    int h = (int)lrint(viewport[3] * r->lighting.render_scale);
+    /* The render scale, lowered where the target would hold more than max_cloud_texels. */
+    double scale = r->lighting.render_scale, cap = r->lighting.max_cloud_texels;
+    double texels = (double)viewport[2] * viewport[3] * scale * scale;
+    if (cap > 0.0 && texels > cap)
+        scale *= sqrt(cap / texels);
+    int w = (int)lrint(viewport[2] * scale);
+    int h = (int)lrint(viewport[3] * scale);
     *width = w < 1 ? 1 : w;
     *height = h < 1 ? 1 : h;
 }
@@ -301,14 +315,16 @@ void ovc_render_block_fill(const ovc_render *r, const ovc_frame *f,
     out->taa_window = in->jitter.window;
     out->taa_noise_phase[0] = in->jitter.noise_phase[0];
     out->taa_noise_phase[1] = in->jitter.noise_phase[1];
+    out->lod_distance_m = (float)l->lod_distance_m;
+    out->interleave = in->jitter.interleave;
+    out->block_offset[0] = in->jitter.offset[0];
+    out->block_offset[1] = in->jitter.offset[1];
 }
 
 void ovc_render_prepare(ovc_render *r, const ovc_frame *f, const ovc_render_inputs *in)
 {
     ovc_render_block_fill(r, f, in, &r->block);
     r->mapped = in->weather_mapped ? 1 : 0;
-    glBindBufferBase(GL_UNIFORM_BUFFER, OVC_UBO_RENDER, r->ubo);
-    glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof r->block, &r->block);
 }
 
 void ovc_render_clouds(const ovc_render *r, GLuint depth_texture, GLuint radiance_ring,
@@ -321,7 +337,10 @@ void ovc_render_clouds(const ovc_render *r, GLuint depth_texture, GLuint radianc
                        GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(OVC_IMAGE_CLOUD_DISTANCE, distance_ring, 0, GL_FALSE, layer,
                        GL_WRITE_ONLY, GL_R32F);
-    GLuint w = (GLuint)r->block.target_size[0], h = (GLuint)r->block.target_size[1];
+    /* One texel of every b x b block: the ring layer is the target's size over b. */
+    GLuint b = (GLuint)r->block.interleave;
+    GLuint w = ((GLuint)r->block.target_size[0] + b - 1) / b;
+    GLuint h = ((GLuint)r->block.target_size[1] + b - 1) / b;
     glDispatchCompute((w + OVC_GROUP_SIDE - 1) / OVC_GROUP_SIDE,
                       (h + OVC_GROUP_SIDE - 1) / OVC_GROUP_SIDE, 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);

@@ -34,7 +34,10 @@ typedef struct ovc_render_block {
     int32_t taa_segment, taa_window;
     float taa_noise_phase[2];   /* the blue noise's shifts, primary and light march */
     int32_t ms_model;           /* OVC_MS_* */
-    float pad2;
+    int32_t interleave;         /* b: one texel of each b x b block is marched per frame */
+    int32_t block_offset[2];    /* which one, 0..b-1 */
+    float lod_distance_m;       /* beyond it: no detail erosion, half the light steps */
+    int32_t pad1;
 } ovc_render_block;
 
 _Static_assert(offsetof(ovc_render_block, phase_params) == 48, "std140 OvcRender");
@@ -43,7 +46,8 @@ _Static_assert(offsetof(ovc_render_block, target_size) == 96, "std140 OvcRender"
 _Static_assert(offsetof(ovc_render_block, depth_kind) == 112, "std140 OvcRender");
 _Static_assert(offsetof(ovc_render_block, taa_rooks) == 128, "std140 OvcRender");
 _Static_assert(offsetof(ovc_render_block, taa_noise_phase) == 144, "std140 OvcRender");
-_Static_assert(sizeof(ovc_render_block) == 160, "std140 OvcRender");
+_Static_assert(offsetof(ovc_render_block, block_offset) == 160, "std140 OvcRender");
+_Static_assert(sizeof(ovc_render_block) == 176, "std140 OvcRender");
 
 /* The prelude line of the mapped-weather variant of a program that reads the cloud density
  * (model/density.glsl): the layers are the weather map's slots. Such a program is built in
@@ -58,7 +62,6 @@ typedef struct ovc_render {
     overcast_lighting lighting;     /* resolved: every default filled in */
     GLuint clouds_program[2];       /* [0] global layers, [1] mapped weather */
     int mapped;                     /* the variant the prepared frame uses */
-    GLuint ubo;                     /* the OvcRender block */
     GLuint depth_sampler;           /* nearest, no comparison: reads a host depth as it is */
     ovc_render_block block;         /* what the block holds now */
 } ovc_render;

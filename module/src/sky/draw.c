@@ -66,8 +66,6 @@ void ovc_sky_scene(overcast_sky *sky, const ovc_frame *f, const overcast_view *v
                    int height, const ovc_jitter *jitter, const double sun[2])
 {
     ovc_frame_block_fill(f, &sky->frame_block);
-    glBindBufferBase(GL_UNIFORM_BUFFER, OVC_UBO_FRAME, sky->frame_ubo);
-    glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof sky->frame_block, &sky->frame_block);
     ovc_render_inputs in;
     memset(&in, 0, sizeof in);
     ovc_frame_direction(&sky->anchor, f->latitude_deg, f->longitude_deg, sun[0], sun[1],
@@ -83,12 +81,32 @@ void ovc_sky_scene(overcast_sky *sky, const ovc_frame *f, const overcast_view *v
     in.view = view;
     in.jitter = *jitter;
     ovc_render_prepare(&sky->render, f, &in);
+    ovc_sky_upload(sky);
     ovc_model_bind(&sky->model);
+}
+
+void ovc_sky_upload(overcast_sky *sky)
+{
+    const void *blocks[OVC_UBO_COUNT] = {
+        [OVC_UBO_FRAME] = &sky->frame_block, [OVC_UBO_LAYERS] = &sky->model.block,
+        [OVC_UBO_RENDER] = &sky->render.block, [OVC_UBO_TEMPORAL] = &sky->temporal.block};
+    const size_t sizes[OVC_UBO_COUNT] = {
+        [OVC_UBO_FRAME] = sizeof sky->frame_block, [OVC_UBO_LAYERS] = sizeof sky->model.block,
+        [OVC_UBO_RENDER] = sizeof sky->render.block,
+        [OVC_UBO_TEMPORAL] = sizeof sky->temporal.block};
+    for (int b = 0; b < OVC_UBO_COUNT; b++)
+        memcpy(sky->constants + sky->constants_at[b], blocks[b], sizes[b]);
+    glBindBuffer(GL_UNIFORM_BUFFER, sky->constants_ubo);
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, sky->constants_size, sky->constants);
+    for (int b = 0; b < OVC_UBO_COUNT; b++)
+        glBindBufferRange(GL_UNIFORM_BUFFER, (GLuint)b, sky->constants_ubo, sky->constants_at[b],
+                          (GLsizeiptr)sizes[b]);
 }
 
 void ovc_sky_scene_scope(const overcast_sky *sky, ovc_gl_scope *scope)
 {
-    scope->uniform_buffers |= 1u << OVC_UBO_FRAME | 1u << OVC_UBO_RENDER;
+    scope->uniform_buffers |= 1u << OVC_UBO_FRAME | 1u << OVC_UBO_LAYERS |
+                              1u << OVC_UBO_RENDER | 1u << OVC_UBO_TEMPORAL;
     ovc_model_scope(&sky->model, &sky->weather, scope);
 }
 
@@ -132,7 +150,8 @@ static overcast_status draw(overcast_sky *sky, const overcast_view *view, const 
         int width = 0, height = 0;
         ovc_render_target_size(&sky->render, view->viewport, &width, &height);
         if (s == OVERCAST_OK)
-            s = ovc_temporal_targets(&sky->temporal, &sky->core, width, height);
+            s = ovc_temporal_targets(&sky->temporal, &sky->core, width, height,
+                                     sky->render.lighting.march_interleave);
         if (s != OVERCAST_OK) {
             ovc_gl_guard_end(&guard);
             return s;
@@ -151,10 +170,11 @@ static overcast_status draw(overcast_sky *sky, const overcast_view *view, const 
         ovc_jitter jitter;
         int layer = 0;
         ovc_temporal_begin(&sky->temporal, &ti, &jitter, &layer);
+        ovc_temporal_fill(&sky->temporal, &ti);
         ovc_sky_scene(sky, &f, view, width, height, &jitter, ti.sun);
         ovc_render_clouds(&sky->render, view->depth_texture, sky->temporal.ring,
                           sky->temporal.distance_ring, layer);
-        ovc_temporal_resolve(&sky->temporal, &ti);
+        ovc_temporal_resolve(&sky->temporal);
         sky->rendered = true;
     }
     if (composite)
@@ -192,6 +212,52 @@ overcast_status overcast_prepare(overcast_sky *sky, const overcast_view *view)
     ovc_gl_guard_begin(&guard, &scope, sky->gl_policy, sky->gles);
     ovc_sky_model(sky, &f);
     ovc_gl_guard_end(&guard);
+    return OVERCAST_OK;
+}
+
+/* The bytes of a texture of side^3 (3D) or side^2 (2D) texels of `texel` bytes with its full
+ * mip chain. */
+static size_t mip_chain_bytes(size_t side, int dims, size_t texel)
+{
+    size_t sum = 0;
+    for (size_t s = side;; s /= 2) {
+        sum += (dims == 3 ? s * s * s : s * s) * texel;
+        if (s == 1)
+            break;
+    }
+    return sum;
+}
+
+overcast_status overcast_get_memory(const overcast_sky *sky, overcast_memory *out)
+{
+    if (!sky || !out)
+        return OVERCAST_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    const ovc_model *m = &sky->model;
+    if (m->noise_base)
+        out->noise_bytes += mip_chain_bytes(OVC_NOISE_BASE_SIZE, 3, 4);
+    if (m->noise_detail)
+        out->noise_bytes += mip_chain_bytes(OVC_NOISE_DETAIL_SIZE, 3, 4);
+    if (m->noise_curl)
+        out->noise_bytes += mip_chain_bytes(OVC_NOISE_CURL_SIZE, 2, 4);
+    if (m->maps)
+        out->maps_bytes += (size_t)OVC_MAP_SIZE * OVC_MAP_SIZE * OVC_MAX_LAYERS * 8;
+    if (m->profile)
+        out->maps_bytes += (size_t)OVC_PROFILE_SAMPLES * OVC_PROFILE_ROWS * 2;
+    if (m->weather_map)
+        out->weather_map_bytes = (size_t)OVC_WMAP_SIZE * OVC_WMAP_SIZE * 2 * OVC_WMAP_LAYERS * 8;
+    const ovc_temporal *t = &sky->temporal;
+    if (t->ring) {
+        size_t all = ovc_temporal_bytes(t->width, t->height, t->interleave, t->layers);
+        out->cloud_textures_bytes = (size_t)t->width * (size_t)t->height * (8 + 4);
+        out->taa_window_bytes = all - out->cloud_textures_bytes;
+    }
+    if (t->blue_noise)
+        out->other_bytes += (size_t)OVC_BLUE_NOISE_SIDE * OVC_BLUE_NOISE_SIDE * 16;
+    out->other_bytes += sizeof(ovc_frame_block) + sizeof(ovc_layers_block) +
+                        sizeof(ovc_render_block) + sizeof(ovc_temporal_block);
+    out->total_bytes = out->noise_bytes + out->maps_bytes + out->weather_map_bytes +
+                       out->taa_window_bytes + out->cloud_textures_bytes + out->other_bytes;
     return OVERCAST_OK;
 }
 
@@ -257,7 +323,7 @@ overcast_status overcast_debug_image(overcast_sky *sky, const overcast_view *vie
     ovc_gl_guard guard;
     ovc_gl_guard_begin(&guard, &scope, sky->gl_policy, sky->gles);
     /* The scene as a frame of this view sees it; the debug views use no jitter. */
-    const ovc_jitter still = {{0.5f, 0.5f}, 0, 1, {0.0f, 0.0f}};
+    const ovc_jitter still = {{0.5f, 0.5f}, 0, 1, {0.0f, 0.0f}, 1, {0, 0}};
     double sun[2];
     ovc_sky_sun_at(sky, f.latitude_deg, f.longitude_deg, sun);
     ovc_sky_model(sky, &f);

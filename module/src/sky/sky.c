@@ -113,9 +113,22 @@ static overcast_status build(overcast_sky *sky)
                                   &sky->slice_program[v]);
         }
     if (s == OVERCAST_OK) {
-        glGenBuffers(1, &sky->frame_ubo);
-        glBindBuffer(GL_UNIFORM_BUFFER, sky->frame_ubo);
-        glBufferData(GL_UNIFORM_BUFFER, sizeof sky->frame_block, NULL, GL_DYNAMIC_DRAW);
+        GLint align = 256;
+        glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);
+        align = align < 1 || align > 256 ? 256 : align;
+        const size_t sizes[OVC_UBO_COUNT] = {
+            [OVC_UBO_FRAME] = sizeof(ovc_frame_block), [OVC_UBO_LAYERS] = sizeof(ovc_layers_block),
+            [OVC_UBO_RENDER] = sizeof(ovc_render_block),
+            [OVC_UBO_TEMPORAL] = sizeof(ovc_temporal_block)};
+        size_t at = 0;
+        for (int b = 0; b < OVC_UBO_COUNT; b++) {
+            sky->constants_at[b] = (GLintptr)at;
+            at += (sizes[b] + (size_t)align - 1) / (size_t)align * (size_t)align;
+        }
+        sky->constants_size = (GLsizeiptr)at;
+        glGenBuffers(1, &sky->constants_ubo);
+        glBindBuffer(GL_UNIFORM_BUFFER, sky->constants_ubo);
+        glBufferData(GL_UNIFORM_BUFFER, sky->constants_size, NULL, GL_DYNAMIC_DRAW);
     }
     ovc_gl_guard_end(&guard);
     /* The model last: its noise is the slow step (0.5 s on a CPU rasteriser), so a failure
@@ -204,8 +217,8 @@ void overcast_destroy(overcast_sky *sky)
     for (int v = 0; v < 2; v++)
         if (sky->slice_program[v])
             glDeleteProgram(sky->slice_program[v]);
-    if (sky->frame_ubo)
-        glDeleteBuffers(1, &sky->frame_ubo);
+    if (sky->constants_ubo)
+        glDeleteBuffers(1, &sky->constants_ubo);
     ovc_free(&allocator, sky->shader_dir);
     ovc_free(&allocator, sky);
 }

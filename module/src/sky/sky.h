@@ -25,6 +25,11 @@ typedef struct ovc_sun_setting {
     double elevation_deg;
 } ovc_sun_setting;
 
+/* Room for the four uniform blocks at offsets aligned to at most 256 bytes (the largest
+ * GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT GL allows). */
+#define OVC_CONSTANTS_MAX (4 * 256 + sizeof(ovc_frame_block) + sizeof(ovc_layers_block) + \
+                           sizeof(ovc_render_block) + sizeof(ovc_temporal_block))
+
 struct overcast_sky {
     ovc_core core;
     overcast_quality quality;       /* resolved */
@@ -46,7 +51,12 @@ struct overcast_sky {
     uint64_t scene;                 /* bumped by every change of weather, lighting or TAA
                                        settings: what the TAA compares frames by */
 
-    GLuint frame_ubo;               /* the OvcFrame block */
+    /* The frame's uniform blocks (OvcFrame, OvcLayers, OvcRender, OvcTemporal) in one buffer
+     * at offsets aligned for glBindBufferRange, uploaded once per frame (ovc_sky_upload). */
+    GLuint constants_ubo;
+    GLintptr constants_at[OVC_UBO_COUNT];
+    GLsizeiptr constants_size;
+    unsigned char constants[OVC_CONSTANTS_MAX];
     ovc_frame_block frame_block;
     ovc_weather weather;
     ovc_model model;
@@ -83,6 +93,10 @@ void ovc_sky_model(overcast_sky *sky, const ovc_frame *f);
 void ovc_sky_scene(overcast_sky *sky, const ovc_frame *f, const overcast_view *view, int width,
                    int height, const ovc_jitter *jitter, const double sun[2]);
 void ovc_sky_scene_scope(const overcast_sky *sky, ovc_gl_scope *scope);
+
+/* The one uniform upload of a frame: the frame, layers, render and temporal blocks as their
+ * subsystems filled them, in one glBufferSubData, each bound at its binding point. */
+void ovc_sky_upload(overcast_sky *sky);
 
 /* The block layers' winds (m/s), as the TAA needs them; returns their count. */
 int ovc_sky_layer_winds(const overcast_sky *sky, double wind_mps[OVC_MAX_LAYERS]);

@@ -42,17 +42,16 @@ overcast_status ovc_temporal_resolve_settings(const overcast_temporal *in, overc
                                "temporal.mode = %d: not an overcast_taa_mode", (int)t.mode);
     if (t.mode == OVERCAST_TAA_DEFAULT)
         t.mode = OVERCAST_TAA_UNIFIED;
-    if (t.window == 0)
-        t.window = 8;
     if (t.cut_distance_m == 0)
         t.cut_distance_m = 1000.0;
     if (t.cut_angle_deg == 0)
         t.cut_angle_deg = 30.0;
     if (t.clip_gamma == 0)
         t.clip_gamma = 6.0;
-    if (t.window < 1 || t.window > OVC_ROOKS_MAX)
+    if (t.window < 0 || t.window > OVC_ROOKS_MAX)
         return ovc_message_set(msg, OVERCAST_INVALID_ARGUMENT,
-                               "temporal.window = %d: must be 1..%d", t.window, OVC_ROOKS_MAX);
+                               "temporal.window = %d: must be 1..%d (0: the default)", t.window,
+                               OVC_ROOKS_MAX);
 #define RANGE(field, lo, hi)                                                                  \
     if (!(t.field >= (lo) && t.field <= (hi)))                                                \
         return ovc_message_set(msg, OVERCAST_INVALID_ARGUMENT,                                \
@@ -150,9 +149,6 @@ overcast_status ovc_temporal_create(ovc_temporal *t, ovc_core *core, const ovc_s
                                           &t->resolve_program);
     if (s != OVERCAST_OK)
         return s; /* the loader has put the reason in env->msg and the log */
-    glGenBuffers(1, &t->ubo);
-    glBindBuffer(GL_UNIFORM_BUFFER, t->ubo);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof t->block, NULL, GL_DYNAMIC_DRAW);
     return make_blue_noise(t, core, seed);
 }
 
@@ -173,36 +169,68 @@ void ovc_temporal_destroy(ovc_temporal *t)
         glDeleteTextures(1, &t->blue_noise);
     if (t->resolve_program)
         glDeleteProgram(t->resolve_program);
-    if (t->ubo)
-        glDeleteBuffers(1, &t->ubo);
     memset(t, 0, sizeof *t);
 }
 
-static int window_of(const ovc_temporal *t)
+/* The frames the window holds: each texel is marched once every b^2 frames, so the window
+ * holds M = max(1, N / b^2) visits of every texel, M b^2 frames (one without TAA). N = 0 is
+ * the default: 8 frames marching every texel (the seed's), 16 at b = 2 (4 visits), 32 at
+ * b = 4 (2 visits). */
+static int window_of(const ovc_temporal *t, int interleave)
 {
-    return t->settings.mode == OVERCAST_TAA_OFF ? 1 : t->settings.window;
+    if (t->settings.mode == OVERCAST_TAA_OFF)
+        return 1;
+    int n = t->settings.window ? t->settings.window : interleave == 1 ? 8 : 8 * interleave;
+    int blocks = interleave * interleave, visits = n / blocks;
+    return blocks * (visits > 1 ? visits : 1);
 }
 
-overcast_status ovc_temporal_targets(ovc_temporal *t, ovc_core *core, int width, int height)
+/* The texel of each b x b block that frame q (mod b^2) marches: the Bayer order, so that
+ * consecutive frames are far apart in the block and any b^2 frames in a row cover it. */
+static void block_offset(int interleave, int q, int offset[2])
 {
-    const int layers = window_of(t);
-    if (t->ring && t->width == width && t->height == height && t->layers == layers)
+    static const int bayer2[4][2] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+    static const int bayer4[16][2] = {{0, 0}, {2, 2}, {2, 0}, {0, 2}, {1, 1}, {3, 3},
+                                      {3, 1}, {1, 3}, {1, 0}, {3, 2}, {3, 0}, {1, 2},
+                                      {0, 1}, {2, 3}, {2, 1}, {0, 3}};
+    const int *o = interleave == 4 ? bayer4[q & 15] : interleave == 2 ? bayer2[q & 3]
+                                                                      : bayer2[0];
+    offset[0] = o[0];
+    offset[1] = o[1];
+}
+
+size_t ovc_temporal_bytes(int width, int height, int interleave, int layers)
+{
+    size_t w = (size_t)(width + interleave - 1) / (size_t)interleave;
+    size_t h = (size_t)(height + interleave - 1) / (size_t)interleave;
+    return w * h * (size_t)layers * (8 + 4) + (size_t)width * (size_t)height * (8 + 4);
+}
+
+overcast_status ovc_temporal_targets(ovc_temporal *t, ovc_core *core, int width, int height,
+                                     int interleave)
+{
+    const int layers = window_of(t, interleave);
+    if (t->ring && t->width == width && t->height == height && t->layers == layers &&
+        t->interleave == interleave)
         return OVERCAST_OK;
     delete_targets(t);
-    t->ring = texture_on(OVC_UNIT_TAA_RING, GL_TEXTURE_2D_ARRAY, GL_RGBA16F, width, height,
-                         layers);
-    t->distance_ring = texture_on(OVC_UNIT_TAA_RING, GL_TEXTURE_2D_ARRAY, GL_R32F, width,
-                                  height, layers);
-    t->output = texture_on(OVC_UNIT_CLOUDS, GL_TEXTURE_2D, GL_RGBA32F, width, height, 1);
+    /* The ring holds the marched texels alone: a layer is the target over b. */
+    int w = (width + interleave - 1) / interleave, h = (height + interleave - 1) / interleave;
+    t->ring = texture_on(OVC_UNIT_TAA_RING, GL_TEXTURE_2D_ARRAY, GL_RGBA16F, w, h, layers);
+    t->distance_ring = texture_on(OVC_UNIT_TAA_RING, GL_TEXTURE_2D_ARRAY, GL_R32F, w, h,
+                                  layers);
+    t->output = texture_on(OVC_UNIT_CLOUDS, GL_TEXTURE_2D, GL_RGBA16F, width, height, 1);
     t->distance = texture_on(OVC_UNIT_CLOUDS, GL_TEXTURE_2D, GL_R32F, width, height, 1);
     if (!t->ring || !t->distance_ring || !t->output || !t->distance) {
         delete_targets(t);
-        return ovc_fail(core, OVERCAST_GL_ERROR, "the TAA textures (%dx%d, window of %d) could "
-                        "not be created", width, height, layers);
+        return ovc_fail(core, OVERCAST_GL_ERROR, "the TAA textures (%dx%d, window of %d, "
+                        "interleave %d) could not be created", width, height, layers,
+                        interleave);
     }
     t->width = width;
     t->height = height;
     t->layers = layers;
+    t->interleave = interleave;
     t->reset = true;
     return OVERCAST_OK;
 }
@@ -225,10 +253,11 @@ void ovc_temporal_begin(ovc_temporal *t, const ovc_temporal_inputs *in, ovc_jitt
 {
     const ovc_frame *f = in->frame;
     const overcast_view *view = in->view;
-    const int n = window_of(t);
-    if (t->rooks_n != n) {
-        ovc_rooks(n, t->rooks);
-        t->rooks_n = n;
+    const int n = t->layers, blocks = t->interleave * t->interleave;
+    const int visits = n > blocks ? n / blocks : 1; /* M */
+    if (t->rooks_n != visits) {
+        ovc_rooks(visits, t->rooks);
+        t->rooks_n = visits;
     }
 
     /* A cut empties the window: a reset, the first frame, a new viewport, a jump or turn
@@ -255,6 +284,8 @@ void ovc_temporal_begin(ovc_temporal *t, const ovc_temporal_inputs *in, ovc_jitt
         t->cuts++;
     }
     const int k = (int)(t->frame % (uint64_t)n);
+    const int q = (int)(t->frame % (uint64_t)blocks);               /* texel of the block */
+    const int v = (int)(t->frame / (uint64_t)blocks % (uint64_t)visits); /* its visit */
     *ring_layer = k;
     t->layer = k;
     ovc_taa_frame *mine = &t->frames[k];
@@ -267,11 +298,15 @@ void ovc_temporal_begin(ovc_temporal *t, const ovc_temporal_inputs *in, ovc_jitt
     mine->sun[0] = in->sun[0];
     mine->sun[1] = in->sun[1];
     mine->scene = in->scene;
+    block_offset(t->interleave, q, mine->offset);
     t->last = *mine;
-    jitter->rooks[0] = t->rooks[2 * k];
-    jitter->rooks[1] = t->rooks[2 * k + 1];
-    jitter->segment = k;
-    jitter->window = n;
+    jitter->rooks[0] = t->rooks[2 * v];
+    jitter->rooks[1] = t->rooks[2 * v + 1];
+    jitter->segment = v;
+    jitter->window = visits;
+    jitter->interleave = t->interleave;
+    jitter->offset[0] = mine->offset[0];
+    jitter->offset[1] = mine->offset[1];
     /* The R2 sequence (Roberts 2018): frame k shifts the blue noise by k (1/g, 1/g^2),
      * g = 1.3247... the plastic number; formed in double, so it stays exact for long runs. */
     const double g = 1.32471795724474602596;
@@ -301,8 +336,9 @@ static void fill_block(const ovc_temporal *t, const ovc_temporal_inputs *in,
 {
     const ovc_taa_frame *now = &t->frames[t->layer];
     const double *a = in->anchor->enu.enu_to_ecef; /* row-major: ECEF rows, ENU columns */
-    const int n = window_of(t);
+    const int n = t->layers;
     memset(b, 0, sizeof *b);
+    b->all_same_view = 1;
     for (int f = 0; f < n; f++) {
         const ovc_taa_frame *j = &t->frames[f];
         ovc_taa_frame_block *out = &b->frames[f];
@@ -327,7 +363,11 @@ static void fill_block(const ovc_temporal *t, const ovc_temporal_inputs *in,
         }
         out->in_window = 1;
         out->same_view = same_view(in, j, now) ? 1 : 0;
+        if (!out->same_view || t->settings.mode != OVERCAST_TAA_UNIFIED)
+            b->all_same_view = 0;
         out->seconds_ago = (float)(now->time_s - j->time_s);
+        out->block_offset[0] = j->offset[0];
+        out->block_offset[1] = j->offset[1];
     }
     for (int i = 0; i < in->layer_count && i < OVC_MAX_LAYERS; i++)
         b->wind_speed_mps[i] = (float)in->wind_speed_mps[i];
@@ -337,18 +377,21 @@ static void fill_block(const ovc_temporal *t, const ovc_temporal_inputs *in,
     b->window = n;
     b->current_layer = t->layer;
     b->mode = (int32_t)t->settings.mode;
+    b->interleave = t->interleave;
 }
 
-void ovc_temporal_resolve(ovc_temporal *t, const ovc_temporal_inputs *in)
+void ovc_temporal_fill(ovc_temporal *t, const ovc_temporal_inputs *in)
 {
     fill_block(t, in, &t->block);
-    glBindBufferBase(GL_UNIFORM_BUFFER, OVC_UBO_TEMPORAL, t->ubo);
-    glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof t->block, &t->block);
+}
+
+void ovc_temporal_resolve(ovc_temporal *t)
+{
     glUseProgram(t->resolve_program);
     ovc_gl_bind_unit(OVC_UNIT_TAA_RING, 0, t->ring);
     ovc_gl_bind_unit(OVC_UNIT_TAA_DISTANCE_RING, 0, t->distance_ring);
     glBindImageTexture(OVC_IMAGE_TAA_OUTPUT, t->output, 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                       GL_RGBA32F);
+                       GL_RGBA16F);
     glBindImageTexture(OVC_IMAGE_TAA_DISTANCE, t->distance, 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_R32F);
     glDispatchCompute((GLuint)(t->width + OVC_GROUP_SIDE - 1) / OVC_GROUP_SIDE,

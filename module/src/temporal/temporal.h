@@ -25,6 +25,8 @@ typedef struct ovc_taa_frame_block {
     int32_t same_view;          /* frame j saw this very view: read it as it is */
     vec3 camera_delta_m;        /* this camera - frame j's camera, current anchor axes */
     float pad0;
+    int32_t block_offset[2];    /* the texel of each interleave block frame j marched */
+    int32_t pad1, pad2;
 } ovc_taa_frame_block;
 
 typedef struct ovc_temporal_block {
@@ -34,15 +36,16 @@ typedef struct ovc_temporal_block {
     int32_t window;             /* N */
     int32_t current_layer;      /* the ring layer of this frame */
     int32_t mode;               /* OVC_TAA_* */
-    int32_t pad0, pad1;
+    int32_t interleave;         /* b: the ring's texels are the target's b x b blocks */
+    int32_t all_same_view;      /* every frame of the window saw this very view */
     vec4 wind_speed_mps;        /* per cloud layer of the layers block */
 } ovc_temporal_block;
 
-_Static_assert(sizeof(ovc_taa_frame_block) == 128, "std140 OvcTaaFrame");
-_Static_assert(offsetof(ovc_temporal_block, size_px) == 2048, "std140 OvcTemporal");
-_Static_assert(offsetof(ovc_temporal_block, current_layer) == 2064, "std140 OvcTemporal");
-_Static_assert(offsetof(ovc_temporal_block, wind_speed_mps) == 2080, "std140 OvcTemporal");
-_Static_assert(sizeof(ovc_temporal_block) == 2096, "std140 OvcTemporal");
+_Static_assert(sizeof(ovc_taa_frame_block) == 144, "std140 OvcTaaFrame");
+_Static_assert(offsetof(ovc_temporal_block, size_px) == 4608, "std140 OvcTemporal");
+_Static_assert(offsetof(ovc_temporal_block, current_layer) == 4624, "std140 OvcTemporal");
+_Static_assert(offsetof(ovc_temporal_block, wind_speed_mps) == 4640, "std140 OvcTemporal");
+_Static_assert(sizeof(ovc_temporal_block) == 4656, "std140 OvcTemporal");
 _Static_assert(OVC_MAX_LAYERS == 4, "wind_speed_mps is a vec4");
 
 /* One frame of the TAA window: the camera it was rendered from. */
@@ -53,16 +56,19 @@ typedef struct ovc_taa_frame {
     int viewport[4];
     double time_s, sun[2];
     uint64_t scene;              /* the scene version it was lit with */
+    int offset[2];               /* the texel of each interleave block it marched */
 } ovc_taa_frame;
 
 /* The temporal anti-aliasing's state. */
 typedef struct ovc_temporal {
     overcast_temporal settings;  /* defaults resolved */
     GLuint blue_noise;           /* RGBA32F 64 x 64, four void-and-cluster channels */
-    GLuint ring, distance_ring;  /* RGBA16F and R32F 2D arrays, one layer per window frame */
-    GLuint output, distance;     /* RGBA32F result, R32F this frame's cloud distance */
-    GLuint resolve_program, ubo;
-    int width, height, layers;   /* the textures' size; layers = the ring's N */
+    GLuint ring, distance_ring;  /* RGBA16F and R32F 2D arrays, one layer per window frame,
+                                    each the target's size over the interleave */
+    GLuint output, distance;     /* RGBA16F result, R32F this frame's cloud distance */
+    GLuint resolve_program;
+    int width, height, layers;   /* the target's size; layers = the frames the ring holds */
+    int interleave;              /* b of the march (lighting.march_interleave) */
     uint64_t frame;              /* k: frames rendered since create */
     int layer;                   /* the ring layer frame k writes */
     bool reset;                  /* the next frame cuts */
@@ -102,7 +108,12 @@ void ovc_temporal_set(ovc_temporal *t, const overcast_temporal *settings);
 /* (Re)creates the window textures for a cloud target of width x height (nothing when they
  * are already that size). OVERCAST_GL_ERROR (reported through `core`) when the driver could
  * not allocate them. GL state it changes: units OVC_UNIT_TAA_RING and OVC_UNIT_CLOUDS. */
-overcast_status ovc_temporal_targets(ovc_temporal *t, ovc_core *core, int width, int height);
+overcast_status ovc_temporal_targets(ovc_temporal *t, ovc_core *core, int width, int height,
+                                     int interleave);
+
+/* The bytes of the window's textures for a target of width x height, interleave b and
+ * `layers` frames: ring (RGBA16F + R32F at the target over b) and result (RGBA16F + R32F). */
+size_t ovc_temporal_bytes(int width, int height, int interleave, int layers);
 
 /* Before the cloud pass: the cut decision, the frame's record, its jitter; binds the blue
  * noise. `ring_layer` receives the window layer the pass writes. */
@@ -110,8 +121,13 @@ void ovc_temporal_begin(ovc_temporal *t, const ovc_temporal_inputs *in, ovc_jitt
                         int *ring_layer);
 
 /* After the cloud pass: averages the window's frames, each reprojected into this frame, into
- * t->output (and this frame's distance into t->distance). */
-void ovc_temporal_resolve(ovc_temporal *t, const ovc_temporal_inputs *in);
+ * t->output (and this frame's distance into t->distance), with the block ovc_temporal_fill
+ * filled and the frame uploaded. */
+void ovc_temporal_resolve(ovc_temporal *t);
+
+/* Before the frame's upload (ovc_sky_upload): fills t->block, the OvcTemporal block of this
+ * frame (the window's cameras seen from this one). */
+void ovc_temporal_fill(ovc_temporal *t, const ovc_temporal_inputs *in);
 
 /* The GL state begin and resolve change. */
 void ovc_temporal_scope(ovc_gl_scope *scope);
