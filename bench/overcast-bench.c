@@ -122,7 +122,7 @@ typedef struct result {
 typedef struct options {
     const char *out;
     int width, height, samples;
-    bool quick, stability, slabs, decompose;
+    bool quick, stability, slabs, decompose, costs;
     const char *reference;      /* --reference: the slabs' tracer values from this CSV */
     const char *cache;          /* --reference-cache: traced scene references kept here */
     const char *only;           /* --scene: this scene alone */
@@ -137,7 +137,7 @@ static int make_configs(config *c, bool quick)
         snprintf(c[n].name, sizeof c[n].name, "%s", preset_names[q]);
         c[n].knob = "preset";
         c[n].quality = (overcast_quality)(OVERCAST_QUALITY_LOW + q);
-        c[n].window = 8;
+        c[n].window = 0; /* the default for the preset's march interleave */
         n++;
     }
     if (quick)
@@ -147,7 +147,7 @@ static int make_configs(config *c, bool quick)
         memset(&c[n], 0, sizeof c[n]);                                                       \
         c[n].knob = knob_name;                                                               \
         c[n].quality = OVERCAST_QUALITY_BALANCED;                                            \
-        c[n].window = 8;                                                                     \
+        c[n].window = 0;                                                                     \
         c[n].lighting.field = values[i];                                                     \
         snprintf(c[n].name, sizeof c[n].name, knob_name "=" fmt, values[i]);                 \
         n++;                                                                                 \
@@ -162,6 +162,8 @@ static int make_configs(config *c, bool quick)
     for (int i = n - 4; i < n; i++)
         c[i].lighting.multiple_scattering = OVERCAST_MS_OCTAVES;
     SWEEP("render_scale", render_scale, scales, 2, "%.2f")
+    const double lods[2] = {5000.0, 20000.0};
+    SWEEP("lod_distance_m", lod_distance_m, lods, 2, "%.0f")
 #undef SWEEP
     /* balanced as it was before the local-slab model: the octave sum, 6 light steps of 40 m
      * growing 2x: the time the presets are held to (README "Ground truth"). */
@@ -170,16 +172,34 @@ static int make_configs(config *c, bool quick)
     c[n].quality = OVERCAST_QUALITY_BALANCED;
     c[n].window = 8;
     c[n].lighting.multiple_scattering = OVERCAST_MS_OCTAVES;
+    c[n].lighting.render_scale = 0.5;
+    c[n].lighting.march_interleave = 1;
     c[n].lighting.light_steps = 6;
     c[n].lighting.light_step_m = 40.0;
     c[n].lighting.light_step_growth = 2.0;
     snprintf(c[n].name, sizeof c[n].name, "balanced-before");
     n++;
+    /* The render modes (issue 13): every texel of the full-resolution target, the quarter-
+     * resolution target marched in full (balanced before reduced-rate marching), and 1/4 of
+     * the full-resolution texels per frame (1/16: balanced itself). */
+    const double mode_scale[3] = {1.0, 0.5, 1.0};
+    const int mode_interleave[3] = {1, 1, 2}, mode_window[3] = {8, 8, 0};
+    const char *mode_names[3] = {"every-pixel", "quarter-res", "interleave=2"};
+    for (int i = 0; i < 3; i++) {
+        memset(&c[n], 0, sizeof c[n]);
+        c[n].knob = "render_mode";
+        c[n].quality = OVERCAST_QUALITY_BALANCED;
+        c[n].window = mode_window[i];
+        c[n].lighting.render_scale = mode_scale[i];
+        c[n].lighting.march_interleave = mode_interleave[i];
+        snprintf(c[n].name, sizeof c[n].name, "%s", mode_names[i]);
+        n++;
+    }
     /* The multiple-scattering candidates besides the preset's (octaves: the sweep above). */
     memset(&c[n], 0, sizeof c[n]);
     c[n].knob = "multiple_scattering";
     c[n].quality = OVERCAST_QUALITY_BALANCED;
-    c[n].window = 8;
+    c[n].window = 0;
     c[n].lighting.multiple_scattering = OVERCAST_MS_TWO_STREAM;
     snprintf(c[n].name, sizeof c[n].name, "ms=two-stream");
     n++;
@@ -190,13 +210,13 @@ static int make_configs(config *c, bool quick)
         memset(&c[n], 0, sizeof c[n]);
         c[n].knob = "phase";
         c[n].quality = OVERCAST_QUALITY_BALANCED;
-        c[n].window = 8;
+        c[n].window = 0;
         c[n].lighting.phase = phases[i];
         snprintf(c[n].name, sizeof c[n].name, "phase=%s", phase_names[i]);
         n++;
     }
-    const int windows[3] = {1, 4, 16};
-    for (int i = 0; i < 3; i++) {
+    const int windows[2] = {16, 32}; /* under balanced's interleave 4: 1 and 2 visits */
+    for (int i = 0; i < 2; i++) {
         memset(&c[n], 0, sizeof c[n]);
         c[n].knob = "taa_window";
         c[n].quality = OVERCAST_QUALITY_BALANCED;
@@ -224,7 +244,7 @@ static double luminance(const float *c)
     return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
 }
 
-/* Reads the cloud result (RGBA32F, w x h at the render scale) and resamples it bilinearly
+/* Reads the cloud result (RGBA16F, w x h at the render scale) and resamples it bilinearly
  * to the reference's W x H, as the composite does. */
 static void read_result(overcast_sky *sky, int width, int height, float *out)
 {
@@ -324,6 +344,15 @@ static void measure(const overcast_truth_image *ref, const unsigned char *mask, 
     r->lum_ratio = mean_img / scale;
 }
 
+/* The frames a TAA window of `window` holds under march interleave b (temporal.c's rule:
+ * 0 is 8 frames at b = 1 and 8 b at b > 1; a window holds whole rounds of b^2 frames). */
+static int window_frames(int window, int interleave)
+{
+    int n = window ? window : interleave == 1 ? 8 : 8 * interleave;
+    int blocks = interleave * interleave, visits = n / blocks;
+    return blocks * (visits > 1 ? visits : 1);
+}
+
 /* Renders config c of a scene: the TAA window's frames (a still view converges), timing each. */
 static void run_config(overcast_sky *sky, const overcast_view *v, const config *c,
                        const overcast_truth_image *ref, const unsigned char *mask, result *r)
@@ -341,7 +370,8 @@ static void run_config(overcast_sky *sky, const overcast_view *v, const config *
     GLuint query[2];
     glGenQueries(2, query);
     double gpu = 0.0, wall = 0.0;
-    int frames = c->window < 2 ? 2 : c->window;
+    int frames = window_frames(c->window, l.march_interleave);
+    frames = frames < 2 ? 2 : frames;
     overcast_render_clouds(sky, v); /* untimed: first-use costs (maps, textures) */
     overcast_reset_history(sky);
     for (int k = 0; k < frames; k++) {
@@ -440,7 +470,7 @@ static double slab_render(overcast_sky *sky, const overcast_view *v, overcast_qu
     memset(&c, 0, sizeof c);
     c.quality = quality;
     c.lighting = *physics;
-    c.window = 8;
+    c.window = 0;
     overcast_truth_image blank;
     memset(&blank, 0, sizeof blank);
     blank.width = v->viewport[2];
@@ -477,6 +507,318 @@ static FILE *open_output(const options *o, const char *name)
     if (!f)
         fprintf(stderr, "overcast-bench: cannot write %s\n", path);
     return f;
+}
+
+/* ---- --costs: what a frame costs, against what it shows ---------------------------------- */
+
+/* The median of n values (sorts them). */
+static double median(double *v, int n)
+{
+    for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && v[j - 1] > v[j]; j--) {
+            double t = v[j];
+            v[j] = v[j - 1];
+            v[j - 1] = t;
+        }
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* GPU ms of one overcast_render_clouds (the cloud pass and the TAA), from two timestamps. */
+static double timed_frame(overcast_sky *sky, const overcast_view *v, GLuint query[2])
+{
+    glFinish();
+    glQueryCounter(query[0], GL_TIMESTAMP);
+    overcast_render_clouds(sky, v);
+    glQueryCounter(query[1], GL_TIMESTAMP);
+    GLuint64 a = 0, b = 0;
+    glGetQueryObjectui64v(query[0], GL_QUERY_RESULT, &a);
+    glGetQueryObjectui64v(query[1], GL_QUERY_RESULT, &b);
+    return (double)(b - a) * 1e-6;
+}
+
+/* A render mode of the cost curves: balanced with this render scale and interleave. */
+typedef struct cost_mode {
+    const char *name;
+    double scale;
+    int interleave;
+} cost_mode;
+
+static const cost_mode cost_modes[4] = {
+    {"every-pixel", 1.0, 1}, {"quarter-res", 0.5, 1}, {"interleave=2", 1.0, 2},
+    {"balanced", 1.0, 4}};
+
+static void set_mode(overcast_sky *sky, const cost_mode *m)
+{
+    overcast_lighting in, l;
+    memset(&in, 0, sizeof in);
+    in.render_scale = m->scale;
+    in.march_interleave = m->interleave;
+    overcast_resolve_lighting(OVERCAST_QUALITY_BALANCED, &in, &l, NULL);
+    overcast_set_lighting(sky, &l);
+    overcast_set_temporal(sky, NULL);
+    overcast_reset_history(sky);
+}
+
+/* The median GPU ms per frame of `frames` frames of view v after two untimed ones. */
+static double frame_cost(overcast_sky *sky, const overcast_view *v, int frames)
+{
+    GLuint query[2];
+    glGenQueries(2, query);
+    overcast_render_clouds(sky, v);
+    overcast_render_clouds(sky, v);
+    double ms[64];
+    frames = frames > 64 ? 64 : frames;
+    for (int k = 0; k < frames; k++)
+        ms[k] = timed_frame(sky, v, query);
+    glDeleteQueries(2, query);
+    return median(ms, frames);
+}
+
+static void cost_row(FILE *csv, const char *curve, const char *mode, const char *label,
+                     double x, int w, int h, double ms)
+{
+    fprintf(csv, "%s,%s,%s,%g,%d,%d,%.4f\n", curve, mode, label, x, w, h, ms);
+    printf("  %-10s %-13s %-22s %5dx%-4d %9.2f ms GPU\n", curve, mode, label, w, h, ms);
+    fflush(csv);
+}
+
+/* The flight of the cost curves: 2000 km at 250 m/s, 10 Hz of simulated time, at 3 km over a
+ * global weather grid of even statistics (a cumulus layer of coverage 0.45 from 1500 to
+ * 3300 m everywhere), so what the frames show changes, but not how much of it there is. Every
+ * frame is prepared (the weather streams: tiles, weather map, anchor); at every 10 km of the
+ * first and the last 200 km four frames are rendered and timed. */
+static int cost_flight(overcast_sky *sky, FILE *csv, double *ratio)
+{
+    enum { NI = 144, NJ = 73 };
+    static float cover[NI * NJ];
+    for (int i = 0; i < NI * NJ; i++)
+        cover[i] = 0.45f;
+    overcast_weather_grid g;
+    memset(&g, 0, sizeof g);
+    g.ni = NI;
+    g.nj = NJ;
+    g.lat_first_deg = 90.0;
+    g.lat_last_deg = -90.0;
+    g.lon_first_deg = 0.0;
+    g.lon_last_deg = 357.5;
+    g.layer_count = 1;
+    g.layers[0].coverage = cover;
+    g.layers[0].type = OVERCAST_CLOUD_CUMULUS;
+    g.layers[0].role = OVERCAST_GRID_LOW;
+    static float base[NI * NJ], top[NI * NJ];
+    for (int i = 0; i < NI * NJ; i++) {
+        base[i] = 1500.0f;
+        top[i] = 3300.0f;
+    }
+    g.layers[0].base = base;
+    g.layers[0].top = top;
+    if (overcast_set_weather_grid(sky, &g) != OVERCAST_OK) {
+        fprintf(stderr, "overcast-bench: --costs: weather grid: %s\n", overcast_last_error(sky));
+        return 1;
+    }
+    set_mode(sky, &cost_modes[3]);
+    const double lat0 = 47.45, lon0 = -122.31, azimuth = 100.0, speed = 250.0, dt = 0.1;
+    const double length = 2.0e6, window = 2.0e5, every = 1.0e4;
+    double start[80], end[80], cpu_start[4096], cpu_end[4096];
+    int ns = 0, ne = 0, cs = 0, ce = 0;
+    GLuint query[2];
+    glGenQueries(2, query);
+    double next = 0.0;
+    for (long k = 0;; k++) {
+        double s12 = speed * dt * (double)k;
+        if (s12 > length)
+            break;
+        double lat, lon, azi;
+        ovc_geo_geodesic_direct(lat0, lon0, azimuth, s12, &lat, &lon, &azi);
+        overcast_view v = support_view_at(lat, lon, 3000.0, azi, -8.0, 160, 90, 60.0);
+        v.time_s = dt * (double)k;
+        overcast_set_observer(sky, lat, lon, 3000.0);
+        bool in_start = s12 < window, in_end = s12 > length - window;
+        if ((in_start || in_end) && s12 >= next) {
+            next = s12 + every;
+            double here[4];
+            for (int f = 0; f < 4; f++) {
+                double ms = here[f] = timed_frame(sky, &v, query);
+                if (in_start && ns < 80)
+                    start[ns++] = ms;
+                else if (in_end && ne < 80)
+                    end[ne++] = ms;
+                v.time_s += 0.01;
+            }
+            char label[32];
+            snprintf(label, sizeof label, "%.0f km", s12 * 1e-3);
+            fprintf(csv, "flight,balanced,%s,%g,160,90,%.4f\n", label, s12 * 1e-3,
+                    median(here, 4));
+            continue;
+        }
+        double t0 = now_ms();
+        overcast_prepare(sky, &v);
+        double ms = now_ms() - t0;
+        if (in_start && cs < 4096)
+            cpu_start[cs++] = ms;
+        else if (in_end && ce < 4096)
+            cpu_end[ce++] = ms;
+    }
+    glDeleteQueries(2, query);
+    double a = median(start, ns), b = median(end, ne);
+    double ca = median(cpu_start, cs), cb = median(cpu_end, ce);
+    *ratio = b / a;
+    fprintf(csv, "flight-median,balanced,first 200 km,100,160,90,%.4f\n", a);
+    fprintf(csv, "flight-median,balanced,last 200 km,1900,160,90,%.4f\n", b);
+    printf("  flight     2000 km at 250 m/s over even weather: GPU ms per frame, median of %d "
+           "frames over the first 200 km %.3f, of %d over the last %.3f: end/start %.3f; CPU "
+           "ms per prepared frame (weather streaming) %.4f and %.4f (%.3f)\n", ns, a, ne, b,
+           b / a, ca, cb, cb / ca);
+    overcast_set_weather_grid(sky, NULL);
+    return 0;
+}
+
+/* --costs: costs.csv (GPU ms per frame, cloud pass and TAA, by curve), memory.csv (balanced at
+ * 1920x1080 by resource), costs.gp and its chart. */
+static int run_costs(overcast_sky *sky, const options *o)
+{
+    FILE *csv = open_output(o, "costs.csv");
+    if (!csv)
+        return 1;
+    fprintf(csv, "curve,mode,label,x,width,height,gpu_ms\n");
+    const scene *noon = &scenes[0];
+    overcast_layer layer = noon->layer;
+    overcast_set_layers(sky, &layer, 1);
+    overcast_set_sun(sky, noon->sun_az, noon->sun_el);
+    const int frames = 8;
+    /* Resolution: 160x90 to 640x360 in every mode. */
+    const int sizes[3][2] = {{160, 90}, {320, 180}, {640, 360}};
+    double at[4][3];
+    for (int m = 0; m < 4; m++)
+        for (int i = 0; i < 3; i++) {
+            overcast_view v = view_of(noon, sizes[i][0], sizes[i][1]);
+            set_mode(sky, &cost_modes[m]);
+            at[m][i] = frame_cost(sky, &v, frames);
+            char label[32];
+            snprintf(label, sizeof label, "%dx%d", sizes[i][0], sizes[i][1]);
+            cost_row(csv, "resolution", cost_modes[m].name, label,
+                     (double)sizes[i][0] * sizes[i][1], sizes[i][0], sizes[i][1], at[m][i]);
+        }
+    /* Coverage 0 to 1 at 320x180, every mode: the clear sky against the overcast one. */
+    const double covers[6] = {0.0, 0.1, 0.25, 0.5, 0.75, 1.0};
+    double clear[4], overcast[4];
+    for (int m = 0; m < 4; m++)
+        for (int i = 0; i < 6; i++) {
+            overcast_layer c = noon->layer;
+            c.coverage = covers[i];
+            overcast_set_layers(sky, &c, 1);
+            overcast_view v = view_of(noon, 320, 180);
+            set_mode(sky, &cost_modes[m]);
+            double ms = frame_cost(sky, &v, frames);
+            if (i == 0)
+                clear[m] = ms;
+            if (i == 5)
+                overcast[m] = ms;
+            char label[32];
+            snprintf(label, sizeof label, "coverage %.2f", covers[i]);
+            cost_row(csv, "coverage", cost_modes[m].name, label, covers[i], 320, 180, ms);
+        }
+    overcast_set_layers(sky, &layer, 1);
+    /* Observer altitude at the horizon, and the view up, level and down at two heights, in
+     * balanced. */
+    const double alts[7] = {100.0, 1000.0, 2000.0, 3500.0, 5000.0, 10000.0, 15000.0};
+    for (int i = 0; i < 7; i++) {
+        overcast_view v = support_view_at(noon->lat, noon->lon, alts[i], noon->heading, 0.0, 320,
+                                          180, 60.0);
+        set_mode(sky, &cost_modes[3]);
+        char label[32];
+        snprintf(label, sizeof label, "%.0f m, level", alts[i]);
+        cost_row(csv, "altitude", "balanced", label, alts[i], 320, 180,
+                 frame_cost(sky, &v, frames));
+    }
+    const double pitches[3] = {60.0, 0.0, -60.0};
+    const char *looks[3] = {"up", "horizon", "down"};
+    const double heights[2] = {100.0, 5000.0};
+    for (int h = 0; h < 2; h++)
+        for (int i = 0; i < 3; i++) {
+            overcast_view v = support_view_at(noon->lat, noon->lon, heights[h], noon->heading,
+                                              pitches[i], 320, 180, 60.0);
+            set_mode(sky, &cost_modes[3]);
+            char label[32];
+            snprintf(label, sizeof label, "%s from %.0f m", looks[i], heights[h]);
+            cost_row(csv, "view", "balanced", label, pitches[i], 320, 180,
+                     frame_cost(sky, &v, frames));
+        }
+    /* Distance flown. */
+    double flight_ratio = 0.0;
+    int status = cost_flight(sky, csv, &flight_ratio);
+    overcast_set_layers(sky, &layer, 1);
+    fclose(csv);
+
+    /* Memory of balanced (and low) at 1920x1080, by resource. */
+    FILE *mem = open_output(o, "memory.csv");
+    if (!mem)
+        return 1;
+    fprintf(mem, "preset,width,height,noise,maps,weather_map,taa_window,cloud_textures,other,"
+                 "total\n");
+    const overcast_quality presets[2] = {OVERCAST_QUALITY_BALANCED, OVERCAST_QUALITY_LOW};
+    const char *names[2] = {"balanced", "low"};
+    double balanced_mb = 0.0;
+    for (int p = 0; p < 2; p++) {
+        overcast_lighting l;
+        overcast_resolve_lighting(presets[p], NULL, &l, NULL);
+        overcast_set_lighting(sky, &l);
+        overcast_set_temporal(sky, NULL);
+        overcast_view v = view_of(noon, 1920, 1080);
+        overcast_render_clouds(sky, &v);
+        overcast_memory m;
+        overcast_get_memory(sky, &m);
+        const double mb = 1.0 / (1024.0 * 1024.0);
+        fprintf(mem, "%s,1920,1080,%zu,%zu,%zu,%zu,%zu,%zu,%zu\n", names[p], m.noise_bytes,
+                m.maps_bytes, m.weather_map_bytes, m.taa_window_bytes, m.cloud_textures_bytes,
+                m.other_bytes, m.total_bytes);
+        printf("  memory %-8s at 1920x1080: noise %.2f MB, maps %.2f, weather map %.2f, TAA "
+               "window %.2f, cloud textures %.2f, other %.2f: total %.2f MB\n", names[p],
+               (double)m.noise_bytes * mb, (double)m.maps_bytes * mb,
+               (double)m.weather_map_bytes * mb, (double)m.taa_window_bytes * mb,
+               (double)m.cloud_textures_bytes * mb, (double)m.other_bytes * mb,
+               (double)m.total_bytes * mb);
+        if (p == 0)
+            balanced_mb = (double)m.total_bytes * mb;
+    }
+    fclose(mem);
+
+    printf("summary (ratios within this run):\n");
+    printf("  balanced / every-pixel at 320x180: %.3f (quarter-res %.3f, interleave=2 %.3f)\n",
+           at[3][1] / at[0][1], at[1][1] / at[0][1], at[2][1] / at[0][1]);
+    for (int m = 0; m < 4; m++)
+        printf("  %-13s 4x the pixels: 160x90 -> 320x180 %.2fx, 320x180 -> 640x360 %.2fx; clear "
+               "/ overcast %.3f\n", cost_modes[m].name, at[m][1] / at[m][0],
+               at[m][2] / at[m][1], clear[m] / overcast[m]);
+    printf("  flight end / start (GPU, median): %.3f\n", flight_ratio);
+    printf("  balanced GPU memory at 1920x1080: %.1f MB\n", balanced_mb);
+
+    FILE *g = open_output(o, "costs.gp");
+    if (!g)
+        return 1;
+    fprintf(g, "# overcast-bench --costs: GPU ms per frame against resolution and coverage "
+               "(costs.csv).\n"
+               "set datafile separator ','\nset grid\nset key top left\n"
+               "set terminal pngcairo size 1400,500 font ',9'\nset output '%s/costs.png'\n"
+               "set multiplot layout 1,2\n"
+               "set logscale xy\nset xlabel 'pixels'\nset ylabel 'GPU ms per frame'\n"
+               "set title 'resolution (cumulus, noon)'\n"
+               "plot for [m in 'every-pixel quarter-res interleave=2 balanced'] '%s/costs.csv' "
+               "using (strcol(1) eq 'resolution' && strcol(2) eq m ? $4 : 1/0):7 with "
+               "linespoints title m\n"
+               "unset logscale x\nset xlabel 'coverage'\n"
+               "set title 'coverage, 320x180'\n"
+               "plot for [m in 'every-pixel quarter-res interleave=2 balanced'] '%s/costs.csv' "
+               "using (strcol(1) eq 'coverage' && strcol(2) eq m ? $4 : 1/0):7 with "
+               "linespoints title m\n"
+               "unset multiplot\n", o->out, o->out, o->out);
+    fclose(g);
+    char cmd[1200];
+    snprintf(cmd, sizeof cmd, "gnuplot '%s/costs.gp'", o->out);
+    if (system(cmd) != 0)
+        status = 1;
+    printf("overcast-bench: wrote %s/costs.csv, memory.csv, costs.png\n", o->out);
+    return status;
 }
 
 /* A tracer value of an earlier slabs.csv (--reference): case i's mean, error and cut count. */
@@ -861,7 +1203,8 @@ static int run_decompose(overcast_sky *sky, const options *o)
 
 static int usage(void)
 {
-    fputs("usage: overcast-bench [--quick] [--stability] [--slabs] [--decompose] [--out DIR]\n"
+    fputs("usage: overcast-bench [--quick] [--stability] [--slabs] [--decompose] [--costs]\n"
+          "       [--out DIR]\n"
           "       [--size WxH] [--samples N] [--reference CSV] [--reference-cache DIR]\n"
           "       [--scene NAME] [--help]\n"
           "  --quick       two scenes, the presets, 32x18, 16 paths: seconds (the test suite)\n"
@@ -876,6 +1219,9 @@ static int usage(void)
           "  --scene NAME  that scene alone (results.csv then holds it alone; no chart)\n"
           "  --decompose   each scene's light split into single and multiple scattering, sky\n"
           "                and ground, reference against renderer (decompose.csv)\n"
+          "  --costs       GPU time per frame of balanced against resolution, coverage,\n"
+          "                altitude, view, render mode and 2000 km flown (costs.csv,\n"
+          "                costs.png), and its GPU memory at 1920x1080 (memory.csv)\n"
           "  --out DIR     where results.csv, chart.png, chart.svg go (default bench-results)\n"
           "  --size WxH    image size (default 64x36)\n"
           "  --samples N   reference paths per pixel (default 256)\n", stderr);
@@ -885,13 +1231,13 @@ static int usage(void)
 int main(int argc, char **argv)
 {
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress lines as they come, also into a log */
-    options o = {"bench-results", 64, 36, 256, false, false, false, false, NULL, NULL, NULL};
+    options o = {"bench-results", 64, 36, 256, false, false, false, false, false, NULL, NULL, NULL};
     static const struct option long_options[] = {
         {"quick", no_argument, NULL, 'q'},    {"stability", no_argument, NULL, 's'},
         {"slabs", no_argument, NULL, 'b'},   {"reference", required_argument, NULL, 'r'},
         {"reference-cache", required_argument, NULL, 'c'},
         {"scene", required_argument, NULL, 'e'},
-        {"decompose", no_argument, NULL, 'd'},
+        {"decompose", no_argument, NULL, 'd'}, {"costs", no_argument, NULL, 'C'},
         {"out", required_argument, NULL, 'o'}, {"size", required_argument, NULL, 'z'},
         {"samples", required_argument, NULL, 'n'}, {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0}};
@@ -907,6 +1253,7 @@ int main(int argc, char **argv)
         case 'c': o.cache = optarg; break;
         case 'e': o.only = optarg; break;
         case 'd': o.decompose = true; break;
+        case 'C': o.costs = true; break;
         case 'o': o.out = optarg; break;
         case 'z':
             if (sscanf(optarg, "%dx%d%c", &o.width, &o.height, &tail) != 2 || o.width < 4 ||
@@ -969,8 +1316,9 @@ int main(int argc, char **argv)
         hgl_destroy(ctx);
         return 1;
     }
-    if (o.slabs || o.decompose) {
-        int status = o.slabs ? run_slabs(sky, &o) : run_decompose(sky, &o);
+    if (o.slabs || o.decompose || o.costs) {
+        int status = o.slabs ? run_slabs(sky, &o) : o.decompose ? run_decompose(sky, &o)
+                                                                : run_costs(sky, &o);
         overcast_destroy(sky);
         hgl_destroy(ctx);
         return status;
@@ -982,7 +1330,7 @@ int main(int argc, char **argv)
         snprintf(configs[0].name, sizeof configs[0].name, "balanced");
         configs[0].knob = "preset";
         configs[0].quality = OVERCAST_QUALITY_BALANCED;
-        configs[0].window = 8;
+        configs[0].window = 0;
     }
     const scene *list = o.stability ? stress : scenes;
     int nscene = o.stability ? STRESS : SCENES;
@@ -997,7 +1345,7 @@ int main(int argc, char **argv)
     }
     fprintf(csv, "scene,config,knob,steps,light_steps,octaves,phase,taa_window,render_scale,"
                  "reference_paths,gpu_ms,wall_ms,rel_lum_error,transmittance_error,log_rmse,"
-                 "reference_noise,invalid,pareto,lum_ratio\n");
+                 "reference_noise,invalid,pareto,lum_ratio,march_interleave,window_frames\n");
     int status = 0;
     bool found = !o.only;
     for (int s = 0; s < nscene; s++) {
@@ -1066,12 +1414,14 @@ int main(int argc, char **argv)
             bool on_front = r[c].pareto;
             overcast_lighting l;
             overcast_resolve_lighting(configs[c].quality, &configs[c].lighting, &l, NULL);
+            int frames = window_frames(configs[c].window, l.march_interleave);
             fprintf(csv, "%s,%s,%s,%d,%d,%d,%d,%d,%.2f,%d,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%d,%d,"
-                         "%.4f\n",
+                         "%.4f,%d,%d\n",
                     sc->name, configs[c].name, configs[c].knob, l.steps, l.light_steps,
-                    l.octaves, (int)l.phase, configs[c].window, l.render_scale, o.samples,
+                    l.octaves, (int)l.phase, frames, l.render_scale, o.samples,
                     r[c].gpu_ms, r[c].wall_ms, r[c].rel_error, r[c].t_error, r[c].log_rmse,
-                    r[c].noise, r[c].invalid + ref_invalid, on_front ? 1 : 0, r[c].lum_ratio);
+                    r[c].noise, r[c].invalid + ref_invalid, on_front ? 1 : 0, r[c].lum_ratio,
+                    l.march_interleave, frames);
             printf("  %-20s %8.2f ms GPU %8.2f ms wall  error %.4f (reference noise %.4f)  "
                    "T %.4f  log %.3f  L/L_ref %.3f%s%s\n", configs[c].name, r[c].gpu_ms,
                    r[c].wall_ms, r[c].rel_error, r[c].noise, r[c].t_error, r[c].log_rmse,
