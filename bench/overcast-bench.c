@@ -183,7 +183,7 @@ static int make_configs(config *c, bool quick)
      * resolution target marched in full (balanced before reduced-rate marching), and 1/4 of
      * the full-resolution texels per frame (1/16: balanced itself). */
     const double mode_scale[3] = {1.0, 0.5, 1.0};
-    const int mode_interleave[3] = {1, 1, 2}, mode_window[3] = {8, 8, 0};
+    const int mode_interleave[3] = {1, 1, 2}, mode_window[3] = {8, 8, 8};
     const char *mode_names[3] = {"every-pixel", "quarter-res", "interleave=2"};
     for (int i = 0; i < 3; i++) {
         memset(&c[n], 0, sizeof c[n]);
@@ -215,7 +215,7 @@ static int make_configs(config *c, bool quick)
         snprintf(c[n].name, sizeof c[n].name, "phase=%s", phase_names[i]);
         n++;
     }
-    const int windows[2] = {16, 32}; /* under balanced's interleave 4: 1 and 2 visits */
+    const int windows[2] = {2, 4}; /* visits of each texel (balanced: 8) */
     for (int i = 0; i < 2; i++) {
         memset(&c[n], 0, sizeof c[n]);
         c[n].knob = "taa_window";
@@ -344,13 +344,11 @@ static void measure(const overcast_truth_image *ref, const unsigned char *mask, 
     r->lum_ratio = mean_img / scale;
 }
 
-/* The frames a TAA window of `window` holds under march interleave b (temporal.c's rule:
- * 0 is 8 frames at b = 1 and 8 b at b > 1; a window holds whole rounds of b^2 frames). */
+/* The frames a still view takes to converge: the window's visits of every texel (0: 8),
+ * each texel visited once every b^2 frames under march interleave b. */
 static int window_frames(int window, int interleave)
 {
-    int n = window ? window : interleave == 1 ? 8 : 8 * interleave;
-    int blocks = interleave * interleave, visits = n / blocks;
-    return blocks * (visits > 1 ? visits : 1);
+    return (window ? window : 8) * interleave * interleave;
 }
 
 /* Renders config c of a scene: the TAA window's frames (a still view converges), timing each. */
@@ -582,11 +580,12 @@ static void cost_row(FILE *csv, const char *curve, const char *mode, const char 
     fflush(csv);
 }
 
-/* The flight of the cost curves: 2000 km at 250 m/s, 10 Hz of simulated time, at 3 km over a
+/* The flight of the cost curves: 2000 km at 250 m/s, 10 Hz of simulated time, at 6 km over a
  * global weather grid of even statistics (a cumulus layer of coverage 0.45 from 1500 to
- * 3300 m everywhere), so what the frames show changes, but not how much of it there is. Every
- * frame is prepared (the weather streams: tiles, weather map, anchor); at every 10 km of the
- * first and the last 200 km four frames are rendered and timed. */
+ * 3300 m everywhere), looking 20 deg down on it, so what the frames show changes, but not how
+ * much of it there is. Every frame is prepared (the weather streams: tiles, weather map,
+ * anchor); at every 5 km of the first and the last 200 km two frames are rendered and timed,
+ * 80 at each end, over 40 places each. */
 static int cost_flight(overcast_sky *sky, FILE *csv, double *ratio)
 {
     enum { NI = 144, NJ = 73 };
@@ -618,7 +617,7 @@ static int cost_flight(overcast_sky *sky, FILE *csv, double *ratio)
     }
     set_mode(sky, &cost_modes[3]);
     const double lat0 = 47.45, lon0 = -122.31, azimuth = 100.0, speed = 250.0, dt = 0.1;
-    const double length = 2.0e6, window = 2.0e5, every = 1.0e4;
+    const double length = 2.0e6, window = 2.0e5, every = 5.0e3, height = 6000.0;
     double start[80], end[80], cpu_start[4096], cpu_end[4096];
     int ns = 0, ne = 0, cs = 0, ce = 0;
     GLuint query[2];
@@ -630,14 +629,14 @@ static int cost_flight(overcast_sky *sky, FILE *csv, double *ratio)
             break;
         double lat, lon, azi;
         ovc_geo_geodesic_direct(lat0, lon0, azimuth, s12, &lat, &lon, &azi);
-        overcast_view v = support_view_at(lat, lon, 3000.0, azi, -8.0, 160, 90, 60.0);
+        overcast_view v = support_view_at(lat, lon, height, azi, -20.0, 160, 90, 60.0);
         v.time_s = dt * (double)k;
-        overcast_set_observer(sky, lat, lon, 3000.0);
+        overcast_set_observer(sky, lat, lon, height);
         bool in_start = s12 < window, in_end = s12 > length - window;
         if ((in_start || in_end) && s12 >= next) {
             next = s12 + every;
-            double here[4];
-            for (int f = 0; f < 4; f++) {
+            double here[2];
+            for (int f = 0; f < 2; f++) {
                 double ms = here[f] = timed_frame(sky, &v, query);
                 if (in_start && ns < 80)
                     start[ns++] = ms;
@@ -648,7 +647,7 @@ static int cost_flight(overcast_sky *sky, FILE *csv, double *ratio)
             char label[32];
             snprintf(label, sizeof label, "%.0f km", s12 * 1e-3);
             fprintf(csv, "flight,balanced,%s,%g,160,90,%.4f\n", label, s12 * 1e-3,
-                    median(here, 4));
+                    median(here, 2));
             continue;
         }
         double t0 = now_ms();
@@ -686,11 +685,11 @@ static int run_costs(overcast_sky *sky, const options *o)
     overcast_set_layers(sky, &layer, 1);
     overcast_set_sun(sky, noon->sun_az, noon->sun_el);
     const int frames = 8;
-    /* Resolution: 160x90 to 640x360 in every mode. */
-    const int sizes[3][2] = {{160, 90}, {320, 180}, {640, 360}};
-    double at[4][3];
+    /* Resolution: 160x90 to 1280x720 in every mode (under balanced's texel cap). */
+    const int sizes[4][2] = {{160, 90}, {320, 180}, {640, 360}, {1280, 720}};
+    double at[4][4];
     for (int m = 0; m < 4; m++)
-        for (int i = 0; i < 3; i++) {
+        for (int i = 0; i < 4; i++) {
             overcast_view v = view_of(noon, sizes[i][0], sizes[i][1]);
             set_mode(sky, &cost_modes[m]);
             at[m][i] = frame_cost(sky, &v, frames);
@@ -727,7 +726,7 @@ static int run_costs(overcast_sky *sky, const options *o)
                                           180, 60.0);
         set_mode(sky, &cost_modes[3]);
         char label[32];
-        snprintf(label, sizeof label, "%.0f m, level", alts[i]);
+        snprintf(label, sizeof label, "%.0f m level", alts[i]);
         cost_row(csv, "altitude", "balanced", label, alts[i], 320, 180,
                  frame_cost(sky, &v, frames));
     }
@@ -787,9 +786,9 @@ static int run_costs(overcast_sky *sky, const options *o)
     printf("  balanced / every-pixel at 320x180: %.3f (quarter-res %.3f, interleave=2 %.3f)\n",
            at[3][1] / at[0][1], at[1][1] / at[0][1], at[2][1] / at[0][1]);
     for (int m = 0; m < 4; m++)
-        printf("  %-13s 4x the pixels: 160x90 -> 320x180 %.2fx, 320x180 -> 640x360 %.2fx; clear "
-               "/ overcast %.3f\n", cost_modes[m].name, at[m][1] / at[m][0],
-               at[m][2] / at[m][1], clear[m] / overcast[m]);
+        printf("  %-13s 4x the pixels: 160x90 -> 320x180 %.2fx, -> 640x360 %.2fx, -> 1280x720 "
+               "%.2fx; clear / overcast %.3f\n", cost_modes[m].name, at[m][1] / at[m][0],
+               at[m][2] / at[m][1], at[m][3] / at[m][2], clear[m] / overcast[m]);
     printf("  flight end / start (GPU, median): %.3f\n", flight_ratio);
     printf("  balanced GPU memory at 1920x1080: %.1f MB\n", balanced_mb);
 

@@ -66,7 +66,9 @@ static void usage(FILE *f)
           "  --headless          render without a window through EGL (automatic without a display)\n"
           "  --window            insist on a window (fail without a display)\n"
           "  --size WxH          image size in pixels (default 320x180 headless, 1280x720 window)\n"
-          "  --frames N          frames to render (default 1 headless; window: until closed)\n"
+          "  --frames N          frames to render (default headless: the TAA's window, 8 x B^2\n"
+          "                      with --interleave B, so a still view has converged; window:\n"
+          "                      until closed)\n"
           "  --out PATH          output image: .exr (linear HDR) or .png (tone-mapped);\n"
           "                      a %d in the name writes every frame (default overcast-demo.png\n"
           "                      headless; none in a window)\n"
@@ -105,7 +107,10 @@ static void usage(FILE *f)
           "  --octaves N         Wrenninge octaves, 1..16 (default 8)\n"
           "  --steps N           primary samples across a layer near the camera (default 96)\n"
           "  --light-steps N     samples toward the sun (default 12)\n"
-          "  --render-scale S    cloud resolution relative to the image, 0.1..1 (default 0.5)\n"
+          "  --render-scale S    cloud resolution relative to the image, 0.1..1 (default 1;\n"
+          "                      low: 0.5)\n"
+          "  --interleave B      reduced-rate marching: each frame marches one cloud texel of\n"
+          "                      every B x B block, 1, 2 or 4 (default 4; low 2; high, seed 1)\n"
           "  --g G, --g2 G, --lobe-weight W   HG and two-lobe HG asymmetries and weight\n"
           "                      (defaults 0.8, -0.3, 0.25)\n"
           "  --octave-a A, --octave-b B, --octave-c C   octave extinction, contribution,\n"
@@ -120,7 +125,8 @@ static void usage(FILE *f)
           "  --max-distance M    march no farther (default 300000 m)\n"
           "  --taa MODE          temporal anti-aliasing: unified (sliding window when still,\n"
           "                      reprojection when moving; the default), sliding or off\n"
-          "  --taa-window N      frames in the window, 1..16 (default 8)\n"
+          "  --taa-window N      visits of each cloud texel the TAA averages, 1..32 (default\n"
+          "                      8; marching every texel, the last N frames)\n"
           "  --weather FILE      weather grid: GRIB 1/2 (e.g. GFS, ECMWF) or an EXR weather tile;\n"
           "                      it replaces --layers inside its extent\n"
           "  --transition S      seconds of view time a new weather blends in over (default 0)\n"
@@ -271,6 +277,7 @@ enum flag_id {
     FLAG_STEPS,
     FLAG_LIGHT_STEPS,
     FLAG_RENDER_SCALE,
+    FLAG_INTERLEAVE,
     FLAG_G,
     FLAG_G2,
     FLAG_DRAINE_ALPHA,
@@ -324,6 +331,7 @@ static const struct option flags[] = {
     {"steps", required_argument, NULL, FLAG_STEPS},
     {"light-steps", required_argument, NULL, FLAG_LIGHT_STEPS},
     {"render-scale", required_argument, NULL, FLAG_RENDER_SCALE},
+    {"interleave", required_argument, NULL, FLAG_INTERLEAVE},
     {"g", required_argument, NULL, FLAG_G},
     {"g2", required_argument, NULL, FLAG_G2},
     {"draine-alpha", required_argument, NULL, FLAG_DRAINE_ALPHA},
@@ -577,6 +585,11 @@ static int parse_options(int argc, char **argv, options *o)
             if (!parse_double(v, 0.1, 1.0, &o->lighting.render_scale))
                 return fail_usage("--render-scale \"%s\": expected 0.1..1", v);
             break;
+        case FLAG_INTERLEAVE:
+            if (!parse_int(v, 1, 4, &n) || n == 3)
+                return fail_usage("--interleave \"%s\": expected 1, 2 or 4", v);
+            o->lighting.march_interleave = (int)n;
+            break;
         case FLAG_SUN_IRRADIANCE:
             if (!parse_rgb(v, o->lighting.sun_irradiance))
                 return fail_usage("--sun-irradiance \"%s\": expected R,G,B", v);
@@ -598,8 +611,8 @@ static int parse_options(int argc, char **argv, options *o)
             break;
         }
         case FLAG_TAA_WINDOW:
-            if (!parse_int(v, 1, 16, &n))
-                return fail_usage("--taa-window \"%s\": expected 1..16 frames", v);
+            if (!parse_int(v, 1, 32, &n))
+                return fail_usage("--taa-window \"%s\": expected 1..32 visits", v);
             o->temporal.window = (int)n;
             break;
         case FLAG_WEATHER:
@@ -1106,8 +1119,12 @@ int main(int argc, char **argv)
             o.width = 320;
             o.height = 180;
         }
-        if (!o.frames)
-            o.frames = 1;
+        if (!o.frames) { /* until a still view has converged: the window's visits of a texel */
+            overcast_lighting l;
+            int b = overcast_resolve_lighting(o.quality, &o.lighting, &l, NULL) == OVERCAST_OK
+                        ? l.march_interleave : 1;
+            o.frames = (o.temporal.window ? o.temporal.window : 8) * b * b;
+        }
         if (!o.out)
             o.out = "overcast-demo.png";
         char err[512] = "";

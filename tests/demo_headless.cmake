@@ -51,8 +51,8 @@ foreach(layer cumulus:0.45:1500:1800:8:250 stratus:0.8:400:400 cumulonimbus:0.3:
   expect_file(${OUT}/slice-${type}.exr)
 endforeach()
 # The default scene (cumulus field, mid-morning sun) in linear HDR and tone-mapped;
-# tests/golden/demo-default.png is the same scene at 480x270 after 8 frames, looked at when it
-# was made.
+# tests/golden/demo-default.png is the same scene at 480x270 after the default frames (128:
+# every cloud texel visited 8 times), looked at when it was made.
 expect_run(0 "wrote ${OUT}/default.exr (320x180)" --headless --out ${OUT}/default.exr)
 expect_file(${OUT}/default.exr)
 expect_run(0 "wrote ${OUT}/default.png (320x180)" --headless --out ${OUT}/default.png)

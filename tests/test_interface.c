@@ -76,7 +76,7 @@ static const member temporal_members[] = {
     FRAME(24), FRAME(25), FRAME(26), FRAME(27), FRAME(28), FRAME(29), FRAME(30), FRAME(31),
     TB(size_px), TB(clip_gamma), TB(window), TB(current_layer), TB(mode), TB(interleave),
     TB(all_same_view),
-    TB(wind_speed_mps),
+    TB(wind_speed_mps), TB(visits), TB(pad0), TB(pad1), TB(pad2),
 };
 _Static_assert(OVC_TAA_MAX_FRAMES == 32, "temporal_members lists 32 frames");
 _Static_assert(OVC_MAX_LAYERS == 4, "layers_members lists 4 layers");

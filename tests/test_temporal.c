@@ -415,66 +415,61 @@ static void test_cut(overcast_sky *sky)
     free(frame);
 }
 
-/* Reduced-rate marching, a still view: once the window is full every texel is the exact
- * mean of the ring texels of the frames that marched it (each frame marched one texel of
- * every b x b block: the one its offset names), and every texel was marched. */
-static void test_interleave_mean(int b, int window)
+/* Reduced-rate marching, a still view: each frame marches one texel of every b x b block
+ * (the one its offset names); every texel of the result is then the mean of the samples of
+ * its own visits so far, and after b^2 frames every texel has been marched. The frames'
+ * samples are read from the ring (this frame's layer) after each frame. */
+static void test_interleave_mean(int b, int visits)
 {
     overcast_sky *sky = make_sky_interleaved(32, b);
     if (!sky)
         return;
-    set_taa(sky, OVERCAST_TAA_UNIFIED, window);
+    set_taa(sky, OVERCAST_TAA_UNIFIED, 8);
     overcast_reset_history(sky);
-    const int sw = (W + b - 1) / b, sh = (H + b - 1) / b;
+    const int sw = (W + b - 1) / b, sh = (H + b - 1) / b, frames = visits * b * b;
     float *out = malloc(PIXELS * 4 * sizeof(float));
-    render(sky, field, out, NULL);
+    float *ring = malloc((size_t)sw * sh * 4 * sizeof(float));
+    double *sum = calloc(PIXELS * 4, sizeof(double));
+    int *count = calloc(PIXELS, sizeof(int));
     const ovc_temporal *t = &sky->temporal;
-    const int layers = t->layers;
-    const int n = window ? window : b == 1 ? 8 : 8 * b; /* 0: the default */
-    CHECK_EQ_INT(layers, b * b * (n / (b * b) > 1 ? n / (b * b) : 1));
-    float *first = malloc((size_t)sw * sh * 4 * sizeof(float));
-    read_texture_size(t->ring, 0, sw, sh, first);
-    /* After one frame its own texels are read as they are (half float to half float). */
-    double worst_first = 0.0;
-    for (int y = t->frames[0].offset[1]; y < H; y += b)
-        for (int x = t->frames[0].offset[0]; x < W; x += b)
-            for (int c = 0; c < 4; c++)
-                worst_first = fmax(worst_first, fabs(out[4 * (y * W + x) + c] -
-                                                     first[4 * ((y / b) * sw + x / b) + c]));
-    for (int k = 1; k < layers; k++)
+    double worst_first = 0.0, worst = 0.0;
+    for (int k = 0; k < frames; k++) {
         render(sky, field, out, NULL);
-    float *ring = malloc((size_t)layers * sw * sh * 4 * sizeof(float));
-    for (int j = 0; j < layers; j++)
-        read_texture_size(t->ring, j, sw, sh, ring + (size_t)j * sw * sh * 4);
-    double worst = 0.0;
-    int unmarched = 0;
-    for (int y = 0; y < H; y++)
-        for (int x = 0; x < W; x++) {
-            double mean[4] = {0.0, 0.0, 0.0, 0.0};
-            int visits = 0;
-            for (int j = 0; j < layers; j++) {
-                if (t->frames[j].offset[0] != x % b || t->frames[j].offset[1] != y % b)
-                    continue;
-                visits++;
+        CHECK_EQ_INT(t->layers, 1); /* the ring holds this frame alone */
+        read_texture_size(t->ring, 0, sw, sh, ring);
+        const int ox = t->frames[0].offset[0], oy = t->frames[0].offset[1];
+        for (int y = oy; y < H; y += b)
+            for (int x = ox; x < W; x += b) {
+                count[y * W + x]++;
                 for (int c = 0; c < 4; c++)
-                    mean[c] += ring[(size_t)j * sw * sh * 4 + 4 * ((y / b) * sw + x / b) + c];
+                    sum[4 * (y * W + x) + c] += ring[4 * ((y / b) * sw + x / b) + c];
             }
-            unmarched += visits == 0;
-            for (int c = 0; c < 4 && visits; c++) {
-                double m = mean[c] / visits;
-                worst = fmax(worst, fabs(out[4 * (y * W + x) + c] - m) / fmax(fabs(m), 1e-3));
+        for (int i = 0; i < PIXELS && (k == 0 || k == frames - 1); i++)
+            for (int c = 0; c < 4 && count[i]; c++) {
+                double m = sum[4 * i + c] / count[i];
+                double d = fabs(out[4 * i + c] - m) / fmax(fabs(m), 1e-3);
+                *(k == 0 ? &worst_first : &worst) = fmax(k == 0 ? worst_first : worst, d);
             }
-        }
-    printf("interleave %d (1/%d of the texels per frame), window %d (%d frames): first frame's "
-           "own texels worst difference %.2g; after the window each texel vs the mean of its "
-           "visits, worst relative %.2g, texels never marched %d\n", b, b * b, window, layers,
-           worst_first, worst, unmarched);
-    CHECK_NEAR(worst_first, 0.0, 0.0);
-    CHECK_NEAR(worst, 0.0, 1e-3); /* as test_exact_mean: half-float output */
+    }
+    int unmarched = 0, fewer = 0;
+    for (int i = 0; i < PIXELS; i++) {
+        unmarched += count[i] == 0;
+        fewer += count[i] != visits;
+    }
+    printf("interleave %d (1/%d of the texels per frame), %d frames: the first frame's own "
+           "texels worst relative difference %.2g; after %d visits each texel vs the mean of "
+           "its visits, worst relative %.2g; texels never marched %d, with another count %d\n",
+           b, b * b, frames, worst_first, visits, worst, unmarched, fewer);
+    CHECK_NEAR(worst_first, 0.0, 1e-3); /* half float to half float: as test_exact_mean */
+    /* The running mean H += (C - H) / n is stored as a half float after every visit: within
+     * one ulp (2^-10) per visit, visits ulps in all (4 visits: 3.9e-3; 5e-3 allowed). */
+    CHECK_NEAR(worst, 0.0, 1.25e-3 * visits);
     CHECK_EQ_INT(unmarched, 0);
-    free(first);
-    free(ring);
+    CHECK_EQ_INT(fewer, 0);
     free(out);
+    free(ring);
+    free(sum);
+    free(count);
     overcast_destroy(sky);
 }
 
@@ -485,14 +480,14 @@ static void test_interleave_flight(overcast_sky *ref_sky)
 {
     float *ref = flight_references(ref_sky);
     float *out = malloc(PIXELS * 4 * sizeof(float));
-    const int bs[4] = {1, 1, 2, 4}, windows[4] = {1, 8, 0, 0}; /* 0: 16 and 32 frames */
+    const int bs[4] = {1, 1, 2, 4}, windows[4] = {1, 8, 8, 8}; /* visits per texel */
     double err[4], still[4];
     for (int m = 0; m < 4; m++) {
         overcast_sky *sky = make_sky_interleaved(32, bs[m]);
         if (!sky)
             return;
         set_taa(sky, m == 0 ? OVERCAST_TAA_OFF : OVERCAST_TAA_UNIFIED, windows[m]);
-        for (int j = 0; j < 32; j++) /* converged before take-off */
+        for (int j = 0; j < 8 * bs[m] * bs[m]; j++) /* converged before take-off */
             render(sky, flight_pose(0), out, NULL);
         still[m] = rms(out, ref);
         double sum = 0.0;
@@ -515,6 +510,45 @@ static void test_interleave_flight(overcast_sky *ref_sky)
     CHECK(err[3] < 1.1 * err[0]);
     free(ref);
     free(out);
+}
+
+/* A sky without cloud (every layer of coverage 0): the result is the clear sky at once,
+ * later frames skip both passes (the TAA's frame count stands still), and clouds coming back
+ * show at once. Interleave 4, so a stale history would show. */
+static void test_clear_skip(void)
+{
+    overcast_sky *sky = make_sky_interleaved(32, 4);
+    if (!sky)
+        return;
+    float *out = malloc(PIXELS * 4 * sizeof(float));
+    for (int k = 0; k < 20; k++)
+        render(sky, field, out, NULL);
+    overcast_layer layer;
+    CHECK_EQ_INT(overcast_get_layers(sky, &layer, 1), 1);
+    double cover = layer.coverage;
+    layer.coverage = 0.0;
+    CHECK_EQ_INT(overcast_set_layers(sky, &layer, 1), OVERCAST_OK);
+    render(sky, field, out, NULL);
+    uint64_t frame = sky->temporal.frame;
+    render(sky, field, out, NULL);
+    render(sky, field, out, NULL);
+    int not_clear = 0;
+    for (int i = 0; i < PIXELS; i++)
+        not_clear += out[4 * i + 3] != 1.0f || out[4 * i] != 0.0f;
+    CHECK_EQ_INT(not_clear, 0);
+    CHECK(sky->temporal.frame == frame); /* the passes were skipped */
+    layer.coverage = cover;
+    CHECK_EQ_INT(overcast_set_layers(sky, &layer, 1), OVERCAST_OK);
+    render(sky, field, out, NULL);
+    int cloudy = 0;
+    for (int i = 0; i < PIXELS; i++)
+        cloudy += out[4 * i + 3] < 0.5f;
+    printf("clear sky: %d texels not clear after it went clear (2 frames skipped); %d of %d "
+           "texels cloudy on the first frame after the clouds came back\n", not_clear, cloudy,
+           PIXELS);
+    CHECK(cloudy > PIXELS / 20);
+    free(out);
+    overcast_destroy(sky);
 }
 
 static void test_bad_settings(overcast_sky *sky)
@@ -601,11 +635,10 @@ int main(void)
         test_convergence(sky, fine);
         test_flight(sky, fine);
         test_wind(sky, fine);
-        test_interleave_mean(2, 8);
-        test_interleave_mean(4, 16);
-        test_interleave_mean(4, 8);
-        test_interleave_mean(4, 0);
+        test_interleave_mean(2, 4);
+        test_interleave_mean(4, 2);
         test_interleave_flight(fine);
+        test_clear_skip();
     }
     overcast_destroy(sky);
     overcast_destroy(fine);

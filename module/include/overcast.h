@@ -772,8 +772,17 @@ OVERCAST_API overcast_status overcast_resolve_lighting(overcast_quality quality,
  *  - SLIDING_WINDOW: the seed's plain window, the mean of the last N frames whatever moved
  *    (it ghosts on a moving camera; kept to compare with).
  *  - OFF: every frame stands alone (N = 1 sampling, still jittered from frame to frame).
+ * Under reduced-rate marching (lighting.march_interleave b > 1) each frame marches one texel of
+ * every b x b block and the result is a per-texel history instead of the window: a texel this
+ * frame marched takes its sample with weight 1 / n (n its visits so far), the others keep the
+ * history; a still view reads it as it is (and converges to the mean of every visit since it
+ * stood still), a moving one reprojects it through the cloud distance, clips it to this frame's
+ * neighbourhood and holds n to N; where there is no history (a cut, newly seen) this frame's
+ * own marched texels interpolated stand in. A sky whose layers hold no cloud (every one a shaped
+ * layer of coverage 0) shows the clear sky and then skips both passes.
  * One history per sky: a host drawing several views (channels, mirrors) uses a sky each.
- * Memory at the cloud resolution W x H: N x 12 bytes (the window) + 20 bytes per texel. */
+ * Memory at the cloud resolution W x H: N x 12 + 12 bytes per texel marching every texel,
+ * 12 / b^2 + 36 bytes per texel under interleave b (overcast_get_memory reports it). */
 typedef enum overcast_taa_mode {
     OVERCAST_TAA_DEFAULT = 0,       /* UNIFIED */
     OVERCAST_TAA_UNIFIED,
@@ -783,10 +792,13 @@ typedef enum overcast_taa_mode {
 
 typedef struct overcast_temporal {
     overcast_taa_mode mode;
-    int window;                     /* N, frames, 1..32; default 8 (the seed's) marching every
-                                       texel, 16 at march interleave 2, 32 at 4 (each texel is
-                                       marched once every b^2 frames: the window holds
-                                       M = max(1, N / b^2) visits of it, M b^2 frames) */
+    int window;                     /* N, the visits of each texel the result averages, 1..32;
+                                       default 8 (the seed's). Marching every texel (lighting.
+                                       march_interleave 1) that is the last N frames, a sliding
+                                       window; marching one texel in b^2, a history that a
+                                       moving view holds to N visits (N b^2 frames) and a still
+                                       one lets grow (the mean of every visit since it stood
+                                       still) */
     double cut_distance_m;          /* a camera jump this far in one frame resets the history;
                                        1..1e7; default 1000 (a jet at 600 m/s moves 20 m per
                                        frame at 30 Hz) */

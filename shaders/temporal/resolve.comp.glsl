@@ -15,17 +15,19 @@
 // neighbourhood, mean +- gamma sigma per channel in YCoCg + transmittance (Salvi 2016).
 // A frame that saw this very view is read as it is. The sum runs in a fixed order in float,
 // so a still view's result is the exact mean of its N frames.
-// Reduced-rate marching (interleave b > 1): frame j marched only the texel o_j of every
-// b x b block, and its ring layer holds those texels (the target's size over b). A frame that
-// saw this view adds its texel where o_j is this texel's place in its block (so a still view
-// gets the exact mean of each texel's M = N / b^2 visits); a reprojected frame adds its
-// marched texels near the reprojected point with tent weights (1 - |dx|/r)(1 - |dy|/r), dx
-// and dy in target texels, r = max(1, b / 2) (r^2 / b^2 of a texel's weight per frame on
-// average: a window of b^2 frames gives each texel r^2 samples' weight, blurring a moving
-// view by at most r texels). Where the window gives a texel less than OVC_MIN_WEIGHT (after
-// a cut, or newly seen), this frame's spatial estimate fills the rest: the bilinear
-// interpolation of its own marched texels, which holds nothing from another view, so nothing
-// smears.
+// Reduced-rate marching (interleave b > 1): frame k marched only the texel o_k of every
+// b x b block (its ring layer holds those texels, the target's size over b), and the result
+// is a history H with a visit count n per texel, HZD-style, carried from frame to frame:
+//   H' = H~ + (C - H~) / n',  n' = min(n~, cap - 1) + 1   where this frame marched the texel
+//   H' = H~,                  n' = n~                     elsewhere
+// H~, n~ the last history: read as it is when the last frame saw this very view (cap 2048:
+// a still view averages every visit since it stood still, the exact mean to the half-float
+// steps of the running sum), else reprojected through this frame's cloud distance (Catmull-Rom)
+// and clipped to this frame's neighbourhood as above, its count held to the window's M visits
+// (cap M), so that a moving view forgets what it no longer sees. Where there is no history
+// (after a cut, off the last image), this frame's spatial estimate stands in (the bilinear
+// interpolation of its own marched texels: nothing from another view, so nothing smears)
+// with n' = 0, until the texel is marched.
 // Units: metres, seconds; radiance as the cloud pass.
 
 #include "temporal/temporal.glsl"
@@ -36,14 +38,10 @@ layout(binding = OVC_UNIT_TAA_RING) uniform highp sampler2DArray u_ring;  // the
 layout(binding = OVC_UNIT_TAA_DISTANCE_RING) uniform highp sampler2DArray u_distance_ring;
 layout(rgba16f, binding = OVC_IMAGE_TAA_OUTPUT) writeonly uniform highp image2D u_output;
 layout(r32f, binding = OVC_IMAGE_TAA_DISTANCE) writeonly uniform highp image2D u_distance;
-
-// The Bayer orders of temporal.c, inverted: the frame (mod b^2) that marches each place of a
-// block, by row.
-const int OVC_BAYER2[4] = int[4](0, 2, 3, 1);
-const int OVC_BAYER4[16] = int[16](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
-
-// Below this total weight of the window's samples, this frame's spatial estimate fills in.
-const float OVC_MIN_WEIGHT = 0.25;
+layout(binding = OVC_UNIT_TAA_HISTORY) uniform highp sampler2D u_history; // interleave > 1
+layout(binding = OVC_UNIT_TAA_COUNT) uniform highp sampler2D u_count;
+layout(rgba16f, binding = OVC_IMAGE_TAA_HISTORY) writeonly uniform highp image2D u_history_out;
+layout(r32f, binding = OVC_IMAGE_TAA_COUNT) writeonly uniform highp image2D u_count_out;
 
 // Texel p of ring layer `layer`, clamped to the layer (`sub` texels).
 vec4 fetch(ivec2 p, int layer, ivec2 sub)
@@ -60,6 +58,130 @@ vec4 bilinear(vec2 t, int layer, ivec2 sub)
     return mix(mix(fetch(b, layer, sub), fetch(b + ivec2(1, 0), layer, sub), f.x),
                mix(fetch(b + ivec2(0, 1), layer, sub), fetch(b + ivec2(1, 1), layer, sub), f.x),
                f.y);
+}
+
+// This frame's neighbourhood in ring layer `layer` around texel t: mean and standard
+// deviation in YCoCg + T, as the clip box's centre and half-width.
+void neighbourhood(ivec2 t, int layer, ivec2 sub, out vec4 centre, out vec4 extent)
+{
+    vec4 m1 = vec4(0.0), m2 = vec4(0.0);
+    for (int y = -1; y <= 1; y++)
+        for (int x = -1; x <= 1; x++) {
+            vec4 c = fetch(t + ivec2(x, y), layer, sub);
+            vec4 v = vec4(rgb_to_ycocg(c.rgb), c.a);
+            m1 += v;
+            m2 += v * v;
+        }
+    centre = m1 / 9.0;
+    extent = ovc_temporal.clip_gamma * sqrt(max(m2 / 9.0 - centre * centre, vec4(0.0)));
+}
+
+// The wind velocity (anchor axes, m/s) of the layer the point p (camera-relative) lies in.
+vec3 wind_at(vec3 p)
+{
+    vec3 wind = vec3(0.0);
+    vec2 foot;
+    float a = cloud_altitude(p, foot);
+    for (int i = 0; i < ovc_layer_count; i++)
+        if (layer_fraction(i, a) >= 0.0)
+            wind = (transpose(ovc_frame.anchor_to_ecef) * ovc_layer[i].wind_dir) *
+                   ovc_temporal.wind_speed_mps[i];
+    return wind;
+}
+
+// Where the point seen along this frame's ray d at cloud distance z (0: the clear sky, at
+// infinity) was on frame j's image, in [0, 1]^2, and q, the point from frame j's camera;
+// false behind its camera or off its image.
+bool reproject_to(int j, vec3 d, float z, out vec2 uv, out vec3 q)
+{
+    vec3 p = z * d;
+    q = z > 0.0 ? p + ovc_temporal.frames[j].camera_delta_m -
+                           wind_at(p) * ovc_temporal.frames[j].seconds_ago
+                     : d;
+    vec3 eye = vec3(dot(ovc_temporal.frames[j].to_eye_row0, q),
+                    dot(ovc_temporal.frames[j].to_eye_row1, q),
+                    dot(ovc_temporal.frames[j].to_eye_row2, q));
+    vec4 clip = ovc_temporal.frames[j].projection * vec4(eye, z > 0.0 ? 1.0 : 0.0);
+    uv = vec2(0.0);
+    if (!(clip.w > 0.0)) // behind frame j's camera, or not a number
+        return false;
+    uv = clip.xy / clip.w * 0.5 + 0.5;
+    return all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)));
+}
+
+// A full-size texture (the history or its count) bilinearly at uv.
+vec4 history_at(highp sampler2D tex, vec2 uv, ivec2 size)
+{
+    vec2 t = uv * vec2(size) - 0.5;
+    ivec2 b = ivec2(floor(t));
+    vec2 f = t - vec2(b);
+    ivec2 hi = size - 1;
+    vec4 a00 = texelFetch(tex, clamp(b, ivec2(0), hi), 0);
+    vec4 a10 = texelFetch(tex, clamp(b + ivec2(1, 0), ivec2(0), hi), 0);
+    vec4 a01 = texelFetch(tex, clamp(b + ivec2(0, 1), ivec2(0), hi), 0);
+    vec4 a11 = texelFetch(tex, clamp(b + ivec2(1, 1), ivec2(0), hi), 0);
+    return mix(mix(a00, a10, f.x), mix(a01, a11, f.x), f.y);
+}
+
+// The history at uv with the Catmull-Rom spline (16 texels): resampled every frame, a moving
+// view's history would blur frame after frame under bilinear weights; the cubic keeps it
+// sharp (its overshoot is clipped with the rest).
+vec4 history_cubic(vec2 uv, ivec2 size)
+{
+    vec2 t = uv * vec2(size) - 0.5;
+    ivec2 b = ivec2(floor(t));
+    vec2 f = t - vec2(b);
+    vec2 w0 = f * (-0.5 + f * (1.0 - 0.5 * f));
+    vec2 w1 = 1.0 + f * f * (-2.5 + 1.5 * f);
+    vec2 w2 = f * (0.5 + f * (2.0 - 1.5 * f));
+    vec2 w3 = f * f * (-0.5 + 0.5 * f);
+    vec4 wx = vec4(w0.x, w1.x, w2.x, w3.x), wy = vec4(w0.y, w1.y, w2.y, w3.y);
+    vec4 sum = vec4(0.0);
+    ivec2 hi = size - 1;
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 4; i++)
+            sum += wx[i] * wy[j] *
+                   texelFetch(u_history, clamp(b + ivec2(i - 1, j - 1), ivec2(0), hi), 0);
+    return sum;
+}
+
+// Reduced-rate marching's resolve (the header's history formula) for texel ij.
+void resolve_history(ivec2 ij, ivec2 size, ivec2 sub, ivec2 cell, bool marched, vec4 c0,
+                     float z, ivec2 nearest_now)
+{
+    vec4 h = c0;
+    float n = 0.0, cap = 2048.0;
+    if (ovc_temporal.mode != OVC_TAA_OFF && ovc_temporal.frames[1].in_window != 0) {
+        if (ovc_temporal.frames[1].same_view != 0 || ovc_temporal.mode != OVC_TAA_UNIFIED) {
+            h = texelFetch(u_history, ij, 0);
+            n = texelFetch(u_count, ij, 0).r;
+        } else {
+            vec2 window_pos = ovc_frame.viewport.xy +
+                              (vec2(ij) + 0.5) / vec2(size) * ovc_frame.viewport.zw;
+            vec2 uv;
+            vec3 q;
+            if (reproject_to(1, camera_ray(window_pos), z, uv, q)) {
+                vec4 centre, extent;
+                neighbourhood(nearest_now, 0, sub, centre, extent);
+                vec4 hc = history_cubic(uv, size);
+                vec4 v = clip_to_box(vec4(rgb_to_ycocg(hc.rgb), hc.a), centre, extent);
+                // The cubic's overshoot, and the box's corners, can leave the valid range.
+                h = vec4(max(ycocg_to_rgb(v.xyz), vec3(0.0)), clamp(v.w, 0.0, 1.0));
+                cap = float(max(ovc_temporal.visits, 1));
+                n = min(history_at(u_count, uv, size).r, cap);
+            }
+        }
+    }
+    if (marched) {
+        n = min(n, cap - 1.0) + 1.0;
+        h += (c0 - h) / n;
+    } else if (n < 0.5) {
+        h = c0; // no history: this frame's spatial estimate, counted as no visit
+        n = 0.0;
+    }
+    imageStore(u_history_out, ij, h);
+    imageStore(u_count_out, ij, vec4(floor(n + 0.5)));
+    imageStore(u_output, ij, h);
 }
 
 void main()
@@ -83,94 +205,44 @@ void main()
     float z = texelFetch(u_distance_ring, ivec3(marched ? cell : nearest_now, current), 0).r;
     imageStore(u_distance, ij, vec4(z));
 
-    // A still view (every frame of the window saw this view): the mean of this texel's own
-    // visits, read as they are. Ring layer j holds the frames k = j (mod window), and the
-    // window is whole rounds of b^2 frames, so the visits of the texel at place `place` of its
-    // block are the layers q + b^2 v, q its index in the Bayer order (temporal.c).
-    if (ovc_temporal.all_same_view != 0) {
-        int blocks = b * b, q = b == 4 ? OVC_BAYER4[place.y * 4 + place.x]
-                              : b == 2 ? OVC_BAYER2[place.y * 2 + place.x] : 0;
-        vec4 mean = vec4(0.0);
-        float visits = 0.0;
-        for (int j = q; j < OVC_TAA_MAX_FRAMES; j += blocks) {
-            if (j >= n)
-                break;
-            if (ovc_temporal.frames[j].in_window == 0)
-                continue;
-            mean += texelFetch(u_ring, ivec3(cell, j), 0);
-            visits += 1.0;
-        }
-        imageStore(u_output, ij, visits > 0.0 ? mean / visits : c0);
+    if (b > 1) {
+        resolve_history(ij, size, sub, cell, marched, c0, z, nearest_now);
         return;
     }
 
-    // This frame's neighbourhood: mean and standard deviation in YCoCg + T.
-    vec4 m1 = vec4(0.0), m2 = vec4(0.0);
-    for (int y = -1; y <= 1; y++)
-        for (int x = -1; x <= 1; x++) {
-            vec4 c = fetch(nearest_now + ivec2(x, y), current, sub);
-            vec4 v = vec4(rgb_to_ycocg(c.rgb), c.a);
-            m1 += v;
-            m2 += v * v;
+    // Every texel marched every frame (b = 1): the window's mean. A still view (every frame
+    // of the window saw this view) reads each frame as it is.
+    vec4 sum = c0;
+    float count = 1.0;
+    if (ovc_temporal.all_same_view != 0) {
+        for (int j = 0; j < OVC_TAA_MAX_FRAMES; j++) {
+            if (j >= n || j == current || ovc_temporal.frames[j].in_window == 0)
+                continue;
+            sum += texelFetch(u_ring, ivec3(ij, j), 0);
+            count += 1.0;
         }
-    m1 /= 9.0;
-    vec4 extent = ovc_temporal.clip_gamma * sqrt(max(m2 / 9.0 - m1 * m1, vec4(0.0)));
-
-    // The point, and the wind velocity of the layer it lies in (anchor axes, m/s).
+        imageStore(u_output, ij, sum / count);
+        return;
+    }
+    vec4 m1, extent;
+    neighbourhood(ij, current, sub, m1, extent);
     vec2 window_pos = ovc_frame.viewport.xy + (vec2(ij) + 0.5) / vec2(size) * ovc_frame.viewport.zw;
     vec3 d = camera_ray(window_pos);
-    vec3 p = z * d, wind = vec3(0.0);
-    if (z > 0.0) {
-        vec2 foot;
-        float a = cloud_altitude(p, foot);
-        for (int i = 0; i < ovc_layer_count; i++)
-            if (layer_fraction(i, a) >= 0.0)
-                wind = (transpose(ovc_frame.anchor_to_ecef) * ovc_layer[i].wind_dir) *
-                       ovc_temporal.wind_speed_mps[i];
-    }
-
-    float radius = max(1.0, 0.5 * float(b)); // the tent's, target texels
-    vec4 sum = marched ? c0 : vec4(0.0);
-    float count = marched ? 1.0 : 0.0;
     for (int j = 0; j < OVC_TAA_MAX_FRAMES; j++) {
         if (j >= n || j == current || ovc_temporal.frames[j].in_window == 0)
             continue;
-        ivec2 oj = ovc_temporal.frames[j].block_offset;
         if (!reproject || ovc_temporal.frames[j].same_view != 0) {
-            if (all(equal(place, oj))) {
-                sum += texelFetch(u_ring, ivec3(cell, j), 0);
-                count += 1.0;
-            }
+            sum += texelFetch(u_ring, ivec3(ij, j), 0);
+            count += 1.0;
             continue;
         }
-        float dt = ovc_temporal.frames[j].seconds_ago;
-        vec3 q = z > 0.0 ? p + ovc_temporal.frames[j].camera_delta_m - wind * dt : d;
-        vec3 eye = vec3(dot(ovc_temporal.frames[j].to_eye_row0, q),
-                        dot(ovc_temporal.frames[j].to_eye_row1, q),
-                        dot(ovc_temporal.frames[j].to_eye_row2, q));
-        vec4 clip = ovc_temporal.frames[j].projection * vec4(eye, z > 0.0 ? 1.0 : 0.0);
-        if (!(clip.w > 0.0)) // behind frame j's camera, or not a number
+        vec2 uv;
+        vec3 q;
+        if (!reproject_to(j, d, z, uv, q))
             continue;
-        vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-        if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
-            continue;
-        // Frame j's marched texels around the point, in its ring's lattice.
-        vec2 tj = (uv * vec2(size) - 0.5 - vec2(oj)) / float(b);
-        vec4 h;
-        float weight = 1.0;
-        ivec2 nearest;
-        if (b == 1) {
-            h = bilinear(tj, j, sub);
-            nearest = clamp(ivec2(floor(tj + 0.5)), ivec2(0), sub - 1);
-        } else {
-            nearest = ivec2(floor(tj + 0.5));
-            vec2 off = abs(tj - vec2(nearest)) * float(b) / radius; // in tent radii
-            weight = max(1.0 - off.x, 0.0) * max(1.0 - off.y, 0.0);
-            if (weight <= 0.0 || any(lessThan(nearest, ivec2(0))) ||
-                any(greaterThanEqual(nearest, sub)))
-                continue;
-            h = texelFetch(u_ring, ivec3(nearest, j), 0);
-        }
+        vec2 tj = uv * vec2(size) - 0.5;
+        vec4 h = bilinear(tj, j, sub);
+        ivec2 nearest = clamp(ivec2(floor(tj + 0.5)), ivec2(0), sub - 1);
         // Depth mismatch, judged only where it means something: both texels mostly cloud
         // (T < 0.5; a thin texel's mean distance jumps between near and far wisps) and nearer
         // than 5 km (farther, steps are hundreds of metres long and the distance moves with
@@ -181,12 +253,8 @@ void main()
             abs(zj - zq) > 0.5 * zq + 500.0)
             continue;
         vec4 v = clip_to_box(vec4(rgb_to_ycocg(h.rgb), h.a), m1, extent);
-        sum += weight * vec4(ycocg_to_rgb(v.xyz), v.w);
-        count += weight;
-    }
-    if (count < OVC_MIN_WEIGHT) { // too little history here: this frame's estimate fills in
-        sum += (OVC_MIN_WEIGHT - count) * c0;
-        count = OVC_MIN_WEIGHT;
+        sum += vec4(ycocg_to_rgb(v.xyz), v.w);
+        count += 1.0;
     }
     imageStore(u_output, ij, sum / count);
 }

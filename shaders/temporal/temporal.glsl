@@ -39,6 +39,10 @@ layout(std140, binding = OVC_UBO_TEMPORAL) uniform OvcTemporal {
     int interleave;         // b: a ring texel is the marched texel of a b x b block
     int all_same_view;      // 1: every frame of the window saw this very view
     vec4 wind_speed_mps;    // the wind of each cloud layer of OvcLayers, m/s
+    int visits;             // M: the visits a moving view's history holds (interleave > 1)
+    int pad0;
+    int pad1;
+    int pad2;
 } ovc_temporal;
 
 // RGB (premultiplied radiance) to YCoCg, where the clip box hugs colour better (Karis 2014).

@@ -21,6 +21,8 @@ static const GLenum unit_targets[OVC_UNIT_COUNT] = {
     [OVC_UNIT_CLOUDS] = GL_TEXTURE_2D,
     [OVC_UNIT_WEATHER_MAP] = GL_TEXTURE_2D_ARRAY,
     [OVC_UNIT_MAPS_MAX] = GL_TEXTURE_2D_ARRAY,
+    [OVC_UNIT_TAA_HISTORY] = GL_TEXTURE_2D,
+    [OVC_UNIT_TAA_COUNT] = GL_TEXTURE_2D,
 };
 
 GLenum ovc_gl_unit_target(int unit)

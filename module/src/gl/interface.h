@@ -32,7 +32,9 @@
 #define OVC_UNIT_CLOUDS 9            /* sampler2D: the resolved clouds (the composite) */
 #define OVC_UNIT_WEATHER_MAP 10      /* sampler2DArray: the geographic weather map, 2 generations */
 #define OVC_UNIT_MAPS_MAX 11         /* sampler2DArray: the maps' coarse max-coverage cells */
-#define OVC_UNIT_COUNT 12
+#define OVC_UNIT_TAA_HISTORY 12      /* sampler2D: the reduced-rate TAA's history (last result) */
+#define OVC_UNIT_TAA_COUNT 13        /* sampler2D: its visits per texel */
+#define OVC_UNIT_COUNT 14
 
 /* ---- image units (each program binds its own; values may repeat across programs) --------- */
 #define OVC_IMAGE_CLOUD_RADIANCE 0   /* rgba16f image2D: the cloud pass's radiance */
@@ -42,7 +44,9 @@
 #define OVC_IMAGE_NOISE 0            /* rgba8 image3D or image2D: a noise texture being made */
 #define OVC_IMAGE_MAPS 0             /* rgba16f image2DArray: the maps (or their cells) being made */
 #define OVC_IMAGE_DEBUG 0            /* rgba32f image2D: a debug slice */
-#define OVC_IMAGE_COUNT 2
+#define OVC_IMAGE_TAA_HISTORY 2      /* rgba16f image2D: the reduced-rate TAA's new history */
+#define OVC_IMAGE_TAA_COUNT 3        /* r32f image2D: its visits per texel */
+#define OVC_IMAGE_COUNT 4
 
 /* ---- sizes ----------------------------------------------------------------------------------- */
 #define OVC_MAX_LAYERS 4             /* equals OVERCAST_MAX_LAYERS (checked in C) */

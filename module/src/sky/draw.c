@@ -110,6 +110,17 @@ void ovc_sky_scene_scope(const overcast_sky *sky, ovc_gl_scope *scope)
     ovc_model_scope(&sky->model, &sky->weather, scope);
 }
 
+/* Whether no layer of the scene can hold cloud: none on, or every one a shaped layer of
+ * coverage 0 (mapped slots without cloud are left out of the block already). */
+static bool scene_empty(const overcast_sky *sky)
+{
+    const ovc_layers_block *b = &sky->model.block;
+    for (int i = 0; i < b->count; i++)
+        if (b->weather_mapped || b->layer[i].uniform_slab || b->layer[i].coverage > 0.0f)
+            return false;
+    return true;
+}
+
 /* The steps of a frame: the cloud pass and the TAA (when `clouds`), the composite (when
  * `composite`). Everything the view could be refused for is checked before anything
  * changes. */
@@ -157,6 +168,18 @@ static overcast_status draw(overcast_sky *sky, const overcast_view *view, const 
             return s;
         }
         ovc_sky_model(sky, &f);
+        /* Nothing to do: the result already shows the clear sky of a scene without cloud, so
+         * both passes are skipped. Going clear or cloudy again cuts the history. */
+        bool empty = scene_empty(sky);
+        if (empty && sky->temporal.clear_shown) {
+            sky->rendered = true;
+            if (composite)
+                ovc_composite_draw(&sky->composite, sky->temporal.output, view->viewport);
+            ovc_gl_guard_end(&guard);
+            return OVERCAST_OK;
+        }
+        if (empty != sky->temporal.clear_shown) /* into or out of the clear sky: a cut, so the */
+            sky->temporal.reset = true;          /* result is this frame's alone */
         ovc_temporal_inputs ti;
         memset(&ti, 0, sizeof ti);
         ti.frame = &f;
@@ -175,6 +198,7 @@ static overcast_status draw(overcast_sky *sky, const overcast_view *view, const 
         ovc_render_clouds(&sky->render, view->depth_texture, sky->temporal.ring,
                           sky->temporal.distance_ring, layer);
         ovc_temporal_resolve(&sky->temporal);
+        sky->temporal.clear_shown = empty;
         sky->rendered = true;
     }
     if (composite)

@@ -154,11 +154,13 @@ overcast_status ovc_temporal_create(ovc_temporal *t, ovc_core *core, const ovc_s
 
 static void delete_targets(ovc_temporal *t)
 {
-    GLuint all[4] = {t->ring, t->distance_ring, t->output, t->distance};
-    for (int i = 0; i < 4; i++)
+    GLuint all[8] = {t->ring, t->distance_ring, t->output, t->distance, t->history[0],
+                     t->history[1], t->count[0], t->count[1]};
+    for (int i = 0; i < 8; i++)
         if (all[i])
             glDeleteTextures(1, &all[i]);
     t->ring = t->distance_ring = t->output = t->distance = 0;
+    t->history[0] = t->history[1] = t->count[0] = t->count[1] = 0;
     t->width = t->height = t->layers = 0;
 }
 
@@ -172,17 +174,19 @@ void ovc_temporal_destroy(ovc_temporal *t)
     memset(t, 0, sizeof *t);
 }
 
-/* The frames the window holds: each texel is marched once every b^2 frames, so the window
- * holds M = max(1, N / b^2) visits of every texel, M b^2 frames (one without TAA). N = 0 is
- * the default: 8 frames marching every texel (the seed's), 16 at b = 2 (4 visits), 32 at
- * b = 4 (2 visits). */
-static int window_of(const ovc_temporal *t, int interleave)
+/* M, the visits of each texel the result averages: the window N (default 8, the seed's);
+ * 1 without TAA. Marching every texel (b = 1) that is N frames, the ring's layers; marching
+ * one in b^2, N b^2 frames, held as a history (the ring keeps this frame alone). */
+static int visits_of(const ovc_temporal *t)
 {
     if (t->settings.mode == OVERCAST_TAA_OFF)
         return 1;
-    int n = t->settings.window ? t->settings.window : interleave == 1 ? 8 : 8 * interleave;
-    int blocks = interleave * interleave, visits = n / blocks;
-    return blocks * (visits > 1 ? visits : 1);
+    return t->settings.window ? t->settings.window : 8;
+}
+
+static int window_of(const ovc_temporal *t, int interleave)
+{
+    return interleave == 1 ? visits_of(t) : 1;
 }
 
 /* The texel of each b x b block that frame q (mod b^2) marches: the Bayer order, so that
@@ -203,7 +207,9 @@ size_t ovc_temporal_bytes(int width, int height, int interleave, int layers)
 {
     size_t w = (size_t)(width + interleave - 1) / (size_t)interleave;
     size_t h = (size_t)(height + interleave - 1) / (size_t)interleave;
-    return w * h * (size_t)layers * (8 + 4) + (size_t)width * (size_t)height * (8 + 4);
+    size_t texels = (size_t)width * (size_t)height;
+    size_t history = interleave > 1 ? 2 * texels * (8 + 4) : 0;
+    return w * h * (size_t)layers * (8 + 4) + texels * (8 + 4) + history;
 }
 
 overcast_status ovc_temporal_targets(ovc_temporal *t, ovc_core *core, int width, int height,
@@ -221,7 +227,14 @@ overcast_status ovc_temporal_targets(ovc_temporal *t, ovc_core *core, int width,
                                   layers);
     t->output = texture_on(OVC_UNIT_CLOUDS, GL_TEXTURE_2D, GL_RGBA16F, width, height, 1);
     t->distance = texture_on(OVC_UNIT_CLOUDS, GL_TEXTURE_2D, GL_R32F, width, height, 1);
-    if (!t->ring || !t->distance_ring || !t->output || !t->distance) {
+    bool history = true;
+    for (int i = 0; i < 2 && interleave > 1; i++) {
+        t->history[i] = texture_on(OVC_UNIT_TAA_HISTORY, GL_TEXTURE_2D, GL_RGBA16F, width,
+                                   height, 1);
+        t->count[i] = texture_on(OVC_UNIT_TAA_COUNT, GL_TEXTURE_2D, GL_R32F, width, height, 1);
+        history = history && t->history[i] && t->count[i];
+    }
+    if (!t->ring || !t->distance_ring || !t->output || !t->distance || !history) {
         delete_targets(t);
         return ovc_fail(core, OVERCAST_GL_ERROR, "the TAA textures (%dx%d, window of %d, "
                         "interleave %d) could not be created", width, height, layers,
@@ -232,6 +245,7 @@ overcast_status ovc_temporal_targets(ovc_temporal *t, ovc_core *core, int width,
     t->layers = layers;
     t->interleave = interleave;
     t->reset = true;
+    t->clear_shown = false;
     return OVERCAST_OK;
 }
 
@@ -254,7 +268,9 @@ void ovc_temporal_begin(ovc_temporal *t, const ovc_temporal_inputs *in, ovc_jitt
     const ovc_frame *f = in->frame;
     const overcast_view *view = in->view;
     const int n = t->layers, blocks = t->interleave * t->interleave;
-    const int visits = n > blocks ? n / blocks : 1; /* M */
+    const int visits = visits_of(t); /* M */
+    t->visits = visits;
+    t->prev = t->last;
     if (t->rooks_n != visits) {
         ovc_rooks(visits, t->rooks);
         t->rooks_n = visits;
@@ -281,6 +297,7 @@ void ovc_temporal_begin(ovc_temporal *t, const ovc_temporal_inputs *in, ovc_jitt
     if (cut) {
         for (int i = 0; i < OVC_TAA_MAX_FRAMES; i++)
             t->frames[i].valid = false;
+        t->prev.valid = false;
         t->cuts++;
     }
     const int k = (int)(t->frame % (uint64_t)n);
@@ -331,6 +348,38 @@ static bool same_view(const ovc_temporal_inputs *in, const ovc_taa_frame *j,
            drift < OVC_STILL_WIND_M;
 }
 
+/* Frame j's entry of the block as seen from this frame `now` (anchor axes `a`); returns
+ * whether it saw this very view. */
+static bool fill_frame(const ovc_temporal_inputs *in, const ovc_taa_frame *j,
+                       const ovc_taa_frame *now, const double *a, ovc_taa_frame_block *out)
+{
+    memcpy(out->projection, j->projection, sizeof out->projection);
+    /* Current anchor axes -> frame j's eye axes: Cj^T A, by rows. */
+    float *rows[3] = {out->to_eye_row0, out->to_eye_row1, out->to_eye_row2};
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) {
+            double v = 0.0;
+            for (int e = 0; e < 3; e++)
+                v += j->rotation[3 * e + r] * a[3 * e + c];
+            rows[r][c] = (float)v;
+        }
+    /* This camera - frame j's camera, in the current anchor axes: A^T (c - cj). */
+    for (int c = 0; c < 3; c++) {
+        double v = 0.0;
+        for (int e = 0; e < 3; e++)
+            v += a[3 * e + c] * (now->ecef[e] - j->ecef[e]);
+        out->camera_delta_m[c] = (float)v;
+    }
+    out->in_window = 1;
+    out->same_view = same_view(in, j, now) ? 1 : 0;
+    out->seconds_ago = (float)(now->time_s - j->time_s);
+    out->block_offset[0] = j->offset[0];
+    out->block_offset[1] = j->offset[1];
+    return out->same_view != 0;
+}
+
+/* The block: interleave 1, every frame of the window (the ring's layers); interleave > 1,
+ * this frame in entry 0 and the one before (the history's) in entry 1. */
 static void fill_block(const ovc_temporal *t, const ovc_temporal_inputs *in,
                        ovc_temporal_block *b)
 {
@@ -338,36 +387,16 @@ static void fill_block(const ovc_temporal *t, const ovc_temporal_inputs *in,
     const double *a = in->anchor->enu.enu_to_ecef; /* row-major: ECEF rows, ENU columns */
     const int n = t->layers;
     memset(b, 0, sizeof *b);
-    b->all_same_view = 1;
-    for (int f = 0; f < n; f++) {
-        const ovc_taa_frame *j = &t->frames[f];
-        ovc_taa_frame_block *out = &b->frames[f];
-        if (!j->valid)
-            continue;
-        memcpy(out->projection, j->projection, sizeof out->projection);
-        /* Current anchor axes -> frame j's eye axes: Cj^T A, by rows. */
-        float *rows[3] = {out->to_eye_row0, out->to_eye_row1, out->to_eye_row2};
-        for (int r = 0; r < 3; r++)
-            for (int c = 0; c < 3; c++) {
-                double v = 0.0;
-                for (int e = 0; e < 3; e++)
-                    v += j->rotation[3 * e + r] * a[3 * e + c];
-                rows[r][c] = (float)v;
-            }
-        /* This camera - frame j's camera, in the current anchor axes: A^T (c - cj). */
-        for (int c = 0; c < 3; c++) {
-            double v = 0.0;
-            for (int e = 0; e < 3; e++)
-                v += a[3 * e + c] * (now->ecef[e] - j->ecef[e]);
-            out->camera_delta_m[c] = (float)v;
-        }
-        out->in_window = 1;
-        out->same_view = same_view(in, j, now) ? 1 : 0;
-        if (!out->same_view || t->settings.mode != OVERCAST_TAA_UNIFIED)
+    b->all_same_view = t->settings.mode == OVERCAST_TAA_UNIFIED ? 1 : 0;
+    if (t->interleave > 1) {
+        fill_frame(in, now, now, a, &b->frames[0]);
+        if (t->prev.valid && t->settings.mode != OVERCAST_TAA_OFF &&
+            !fill_frame(in, &t->prev, now, a, &b->frames[1]))
             b->all_same_view = 0;
-        out->seconds_ago = (float)(now->time_s - j->time_s);
-        out->block_offset[0] = j->offset[0];
-        out->block_offset[1] = j->offset[1];
+    } else {
+        for (int f = 0; f < n; f++)
+            if (t->frames[f].valid && !fill_frame(in, &t->frames[f], now, a, &b->frames[f]))
+                b->all_same_view = 0;
     }
     for (int i = 0; i < in->layer_count && i < OVC_MAX_LAYERS; i++)
         b->wind_speed_mps[i] = (float)in->wind_speed_mps[i];
@@ -378,6 +407,7 @@ static void fill_block(const ovc_temporal *t, const ovc_temporal_inputs *in,
     b->current_layer = t->layer;
     b->mode = (int32_t)t->settings.mode;
     b->interleave = t->interleave;
+    b->visits = t->visits;
 }
 
 void ovc_temporal_fill(ovc_temporal *t, const ovc_temporal_inputs *in)
@@ -394,6 +424,16 @@ void ovc_temporal_resolve(ovc_temporal *t)
                        GL_RGBA16F);
     glBindImageTexture(OVC_IMAGE_TAA_DISTANCE, t->distance, 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_R32F);
+    if (t->interleave > 1) { /* read the history of the frame before, write this frame's */
+        int w = t->history_at, r = 1 - w;
+        ovc_gl_bind_unit(OVC_UNIT_TAA_HISTORY, 0, t->history[r]);
+        ovc_gl_bind_unit(OVC_UNIT_TAA_COUNT, 0, t->count[r]);
+        glBindImageTexture(OVC_IMAGE_TAA_HISTORY, t->history[w], 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                           GL_RGBA16F);
+        glBindImageTexture(OVC_IMAGE_TAA_COUNT, t->count[w], 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                           GL_R32F);
+        t->history_at = r;
+    }
     glDispatchCompute((GLuint)(t->width + OVC_GROUP_SIDE - 1) / OVC_GROUP_SIDE,
                       (GLuint)(t->height + OVC_GROUP_SIDE - 1) / OVC_GROUP_SIDE, 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
@@ -407,6 +447,8 @@ void ovc_temporal_scope(ovc_gl_scope *scope)
     scope->groups |= OVC_GL_PROGRAM;
     scope->units |= 1u << OVC_UNIT_BLUE_NOISE | 1u << OVC_UNIT_TAA_RING |
                     1u << OVC_UNIT_TAA_DISTANCE_RING | 1u << OVC_UNIT_CLOUDS;
-    scope->images |= 1u << OVC_IMAGE_TAA_OUTPUT | 1u << OVC_IMAGE_TAA_DISTANCE;
+    scope->units |= 1u << OVC_UNIT_TAA_HISTORY | 1u << OVC_UNIT_TAA_COUNT;
+    scope->images |= 1u << OVC_IMAGE_TAA_OUTPUT | 1u << OVC_IMAGE_TAA_DISTANCE |
+                     1u << OVC_IMAGE_TAA_HISTORY | 1u << OVC_IMAGE_TAA_COUNT;
     scope->uniform_buffers |= 1u << OVC_UBO_TEMPORAL;
 }

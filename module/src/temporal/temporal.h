@@ -39,13 +39,16 @@ typedef struct ovc_temporal_block {
     int32_t interleave;         /* b: the ring's texels are the target's b x b blocks */
     int32_t all_same_view;      /* every frame of the window saw this very view */
     vec4 wind_speed_mps;        /* per cloud layer of the layers block */
+    int32_t visits;             /* M: the visits a moving view's history holds (b > 1) */
+    int32_t pad0, pad1, pad2;
 } ovc_temporal_block;
 
 _Static_assert(sizeof(ovc_taa_frame_block) == 144, "std140 OvcTaaFrame");
 _Static_assert(offsetof(ovc_temporal_block, size_px) == 4608, "std140 OvcTemporal");
 _Static_assert(offsetof(ovc_temporal_block, current_layer) == 4624, "std140 OvcTemporal");
 _Static_assert(offsetof(ovc_temporal_block, wind_speed_mps) == 4640, "std140 OvcTemporal");
-_Static_assert(sizeof(ovc_temporal_block) == 4656, "std140 OvcTemporal");
+_Static_assert(offsetof(ovc_temporal_block, visits) == 4656, "std140 OvcTemporal");
+_Static_assert(sizeof(ovc_temporal_block) == 4672, "std140 OvcTemporal");
 _Static_assert(OVC_MAX_LAYERS == 4, "wind_speed_mps is a vec4");
 
 /* One frame of the TAA window: the camera it was rendered from. */
@@ -66,16 +69,23 @@ typedef struct ovc_temporal {
     GLuint ring, distance_ring;  /* RGBA16F and R32F 2D arrays, one layer per window frame,
                                     each the target's size over the interleave */
     GLuint output, distance;     /* RGBA16F result, R32F this frame's cloud distance */
+    GLuint history[2], count[2]; /* interleave > 1: the last result and its visits per texel
+                                    (RGBA16F, R32F), read one, written the other */
+    int history_at;              /* the one this frame writes */
+    int visits;                  /* M: visits of each texel the result averages */
     GLuint resolve_program;
     int width, height, layers;   /* the target's size; layers = the frames the ring holds */
     int interleave;              /* b of the march (lighting.march_interleave) */
     uint64_t frame;              /* k: frames rendered since create */
     int layer;                   /* the ring layer frame k writes */
     bool reset;                  /* the next frame cuts */
+    bool clear_shown;            /* the result shows a clear sky and nothing could change it
+                                    (no layer holds cloud): frames skip both passes */
     int rooks_n;                 /* the N the rooks table holds */
     float rooks[2 * OVC_TAA_MAX_FRAMES];
     ovc_taa_frame frames[OVC_TAA_MAX_FRAMES]; /* what each ring layer holds */
-    ovc_taa_frame last;          /* the frame before this one */
+    ovc_taa_frame last;          /* this frame, once begun (the one before, until then) */
+    ovc_taa_frame prev;          /* the frame before this one (invalid after a cut) */
     uint64_t cuts;               /* history resets, for tests and the log */
     ovc_temporal_block block;    /* what the block holds now */
 } ovc_temporal;
