@@ -557,26 +557,37 @@ static void set_mode(overcast_sky *sky, const cost_mode *m)
     overcast_reset_history(sky);
 }
 
-/* The median GPU ms per frame of `frames` frames of view v after two untimed ones. */
+/* The median GPU ms per frame of `frames` frames of view v after two untimed ones, and the
+ * medians of the cloud pass's and the TAA's (overcast_get_stats, a frame behind). */
+static double last_clouds_ms, last_taa_ms;
 static double frame_cost(overcast_sky *sky, const overcast_view *v, int frames)
 {
     GLuint query[2];
     glGenQueries(2, query);
     overcast_render_clouds(sky, v);
     overcast_render_clouds(sky, v);
-    double ms[64];
+    double ms[64], clouds[64], taa[64];
     frames = frames > 64 ? 64 : frames;
-    for (int k = 0; k < frames; k++)
+    for (int k = 0; k < frames; k++) {
         ms[k] = timed_frame(sky, v, query);
+        overcast_stats st;
+        overcast_get_stats(sky, &st);
+        clouds[k] = st.clouds_ms;
+        taa[k] = st.taa_ms;
+    }
     glDeleteQueries(2, query);
+    last_clouds_ms = median(clouds, frames);
+    last_taa_ms = median(taa, frames);
     return median(ms, frames);
 }
 
 static void cost_row(FILE *csv, const char *curve, const char *mode, const char *label,
                      double x, int w, int h, double ms)
 {
-    fprintf(csv, "%s,%s,%s,%g,%d,%d,%.4f\n", curve, mode, label, x, w, h, ms);
-    printf("  %-10s %-13s %-22s %5dx%-4d %9.2f ms GPU\n", curve, mode, label, w, h, ms);
+    fprintf(csv, "%s,%s,%s,%g,%d,%d,%.4f,%.4f,%.4f\n", curve, mode, label, x, w, h, ms,
+            last_clouds_ms, last_taa_ms);
+    printf("  %-10s %-13s %-22s %5dx%-4d %9.2f ms GPU (cloud pass %.2f, TAA %.2f)\n", curve,
+           mode, label, w, h, ms, last_clouds_ms, last_taa_ms);
     fflush(csv);
 }
 
@@ -646,7 +657,7 @@ static int cost_flight(overcast_sky *sky, FILE *csv, double *ratio)
             }
             char label[32];
             snprintf(label, sizeof label, "%.0f km", s12 * 1e-3);
-            fprintf(csv, "flight,balanced,%s,%g,160,90,%.4f\n", label, s12 * 1e-3,
+            fprintf(csv, "flight,balanced,%s,%g,160,90,%.4f,,\n", label, s12 * 1e-3,
                     median(here, 2));
             continue;
         }
@@ -662,8 +673,8 @@ static int cost_flight(overcast_sky *sky, FILE *csv, double *ratio)
     double a = median(start, ns), b = median(end, ne);
     double ca = median(cpu_start, cs), cb = median(cpu_end, ce);
     *ratio = b / a;
-    fprintf(csv, "flight-median,balanced,first 200 km,100,160,90,%.4f\n", a);
-    fprintf(csv, "flight-median,balanced,last 200 km,1900,160,90,%.4f\n", b);
+    fprintf(csv, "flight-median,balanced,first 200 km,100,160,90,%.4f,,\n", a);
+    fprintf(csv, "flight-median,balanced,last 200 km,1900,160,90,%.4f,,\n", b);
     printf("  flight     2000 km at 250 m/s over even weather: GPU ms per frame, median of %d "
            "frames over the first 200 km %.3f, of %d over the last %.3f: end/start %.3f; CPU "
            "ms per prepared frame (weather streaming) %.4f and %.4f (%.3f)\n", ns, a, ne, b,
@@ -679,7 +690,7 @@ static int run_costs(overcast_sky *sky, const options *o)
     FILE *csv = open_output(o, "costs.csv");
     if (!csv)
         return 1;
-    fprintf(csv, "curve,mode,label,x,width,height,gpu_ms\n");
+    fprintf(csv, "curve,mode,label,x,width,height,gpu_ms,clouds_ms,taa_ms\n");
     const scene *noon = &scenes[0];
     overcast_layer layer = noon->layer;
     overcast_set_layers(sky, &layer, 1);

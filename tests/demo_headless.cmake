@@ -78,7 +78,7 @@ expect_run(2 "--ambient \"blue\"" --headless --ambient blue)
 expect_run(0 "4 frames" --headless --size 64x36 --frames 4 --taa sliding --taa-window 3
            --out ${OUT}/taa.png)
 expect_run(2 "--taa \"on\"" --headless --taa on)
-expect_run(2 "--taa-window \"17\"" --headless --taa-window 17)
+expect_run(2 "--taa-window \"33\"" --headless --taa-window 33)
 expect_run(0 "usage: overcast-demo" --help)
 expect_run(2 "--view \"clouds\"" --headless --view clouds)
 expect_run(2 "unknown cloud type \"fog\"" --headless --layers fog:0.5:100:200)

@@ -537,6 +537,10 @@ static void test_clear_skip(void)
         not_clear += out[4 * i + 3] != 1.0f || out[4 * i] != 0.0f;
     CHECK_EQ_INT(not_clear, 0);
     CHECK(sky->temporal.frame == frame); /* the passes were skipped */
+    overcast_stats st;
+    CHECK_EQ_INT(overcast_get_stats(sky, &st), OVERCAST_OK);
+    CHECK_EQ_INT((int)st.frames_skipped, 2);
+    CHECK_EQ_INT((int)st.texels_marched, 0);
     layer.coverage = cover;
     CHECK_EQ_INT(overcast_set_layers(sky, &layer, 1), OVERCAST_OK);
     render(sky, field, out, NULL);
@@ -547,6 +551,16 @@ static void test_clear_skip(void)
            "texels cloudy on the first frame after the clouds came back\n", not_clear, cloudy,
            PIXELS);
     CHECK(cloudy > PIXELS / 20);
+    /* A frame's statistics: 1/16 of the texels marched; the passes' GPU times (from the frame
+     * before) are in and not negative on GL. */
+    render(sky, field, out, NULL);
+    CHECK_EQ_INT(overcast_get_stats(sky, &st), OVERCAST_OK);
+    printf("stats: %ld of %ld texels marched, cloud pass %.3f ms, TAA %.3f ms, composite %.3f "
+           "ms\n", st.texels_marched, st.texels, st.clouds_ms, st.taa_ms, st.composite_ms);
+    CHECK_EQ_INT((int)st.texels, PIXELS);
+    CHECK_EQ_INT((int)st.texels_marched, (W / 4) * (H / 4));
+    CHECK(st.clouds_ms > 0.0 && st.taa_ms > 0.0 && st.composite_ms >= 0.0);
+    CHECK_EQ_INT(overcast_get_stats(NULL, &st), OVERCAST_INVALID_ARGUMENT);
     free(out);
     overcast_destroy(sky);
 }

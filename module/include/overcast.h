@@ -877,6 +877,22 @@ typedef struct overcast_memory {
     size_t total_bytes;
 } overcast_memory;
 
+/* What the last frames cost and did. */
+typedef struct overcast_stats {
+    double clouds_ms;               /* GPU time of the cloud pass of the latest frame whose
+                                       timestamps are in (one frame behind, never waited for;
+                                       0 after a frame that needed no pass); -1 where the
+                                       context has no timestamps (GLES) or none is in yet */
+    double taa_ms;                  /* its temporal anti-aliasing pass */
+    double composite_ms;            /* its composite (0 when it had none) */
+    long texels_marched;            /* cloud texels the cloud pass marched that frame */
+    long texels;                    /* of the cloud texture */
+    long frames_skipped;            /* frames that needed no pass (a clear sky), since create */
+} overcast_stats;
+
+/* Fills `out` (OVERCAST_INVALID_ARGUMENT for a NULL sky or out). No GL calls. */
+OVERCAST_API overcast_status overcast_get_stats(const overcast_sky *sky, overcast_stats *out);
+
 /* Fills `out` with the memory in use now (the cloud textures exist after the first render at
  * a size). Returns OVERCAST_OK, or OVERCAST_INVALID_ARGUMENT for a NULL sky or out. No GL
  * calls. */

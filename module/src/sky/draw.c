@@ -110,6 +110,40 @@ void ovc_sky_scene_scope(const overcast_sky *sky, ovc_gl_scope *scope)
     ovc_model_scope(&sky->model, &sky->weather, scope);
 }
 
+/* The passes' GPU times of the frame before, if its timestamps are in (never waited for). */
+static void read_timer(overcast_sky *sky)
+{
+    int s = 1 - sky->timer_at;
+    if (!sky->timer[0][0] || !sky->timer_pending[s])
+        return;
+    GLint ready = 0;
+    glGetQueryObjectiv(sky->timer[s][OVC_TIMESTAMPS - 1], GL_QUERY_RESULT_AVAILABLE, &ready);
+    if (!ready)
+        return;
+    GLuint64 t[OVC_TIMESTAMPS];
+    for (int i = 0; i < OVC_TIMESTAMPS; i++)
+        glGetQueryObjectui64v(sky->timer[s][i], GL_QUERY_RESULT, &t[i]);
+    sky->stats.clouds_ms = (double)(t[1] - t[0]) * 1e-6;
+    sky->stats.taa_ms = (double)(t[2] - t[1]) * 1e-6;
+    sky->stats.composite_ms = (double)(t[3] - t[2]) * 1e-6;
+    sky->timer_pending[s] = false;
+}
+
+/* Timestamp i of this frame's set. */
+static void stamp(overcast_sky *sky, int i)
+{
+    if (sky->timer[0][0])
+        glQueryCounter(sky->timer[sky->timer_at][i], GL_TIMESTAMP);
+}
+
+overcast_status overcast_get_stats(const overcast_sky *sky, overcast_stats *out)
+{
+    if (!sky || !out)
+        return OVERCAST_INVALID_ARGUMENT;
+    *out = sky->stats;
+    return OVERCAST_OK;
+}
+
 /* Whether no layer of the scene can hold cloud: none on, or every one a shaped layer of
  * coverage 0 (mapped slots without cloud are left out of the block already). */
 static bool scene_empty(const overcast_sky *sky)
@@ -173,6 +207,10 @@ static overcast_status draw(overcast_sky *sky, const overcast_view *view, const 
         bool empty = scene_empty(sky);
         if (empty && sky->temporal.clear_shown) {
             sky->rendered = true;
+            sky->stats.frames_skipped++;
+            sky->stats.texels_marched = 0;
+            sky->stats.clouds_ms = sky->stats.taa_ms = sky->stats.composite_ms = 0.0;
+            sky->timer_pending[0] = sky->timer_pending[1] = false; /* older than this frame */
             if (composite)
                 ovc_composite_draw(&sky->composite, sky->temporal.output, view->viewport);
             ovc_gl_guard_end(&guard);
@@ -195,14 +233,26 @@ static overcast_status draw(overcast_sky *sky, const overcast_view *view, const 
         ovc_temporal_begin(&sky->temporal, &ti, &jitter, &layer);
         ovc_temporal_fill(&sky->temporal, &ti);
         ovc_sky_scene(sky, &f, view, width, height, &jitter, ti.sun);
+        read_timer(sky);
+        stamp(sky, 0);
         ovc_render_clouds(&sky->render, view->depth_texture, sky->temporal.ring,
                           sky->temporal.distance_ring, layer);
+        stamp(sky, 1);
         ovc_temporal_resolve(&sky->temporal);
+        stamp(sky, 2);
+        const long b = sky->temporal.interleave;
+        sky->stats.texels = (long)width * height;
+        sky->stats.texels_marched = ((width + b - 1) / b) * ((height + b - 1) / b);
         sky->temporal.clear_shown = empty;
         sky->rendered = true;
     }
     if (composite)
         ovc_composite_draw(&sky->composite, sky->temporal.output, view->viewport);
+    if (clouds) { /* the frame's last timestamp; its set is read a frame later */
+        stamp(sky, 3);
+        sky->timer_pending[sky->timer_at] = sky->timer[0][0] != 0;
+        sky->timer_at = 1 - sky->timer_at;
+    }
     ovc_gl_guard_end(&guard);
     return OVERCAST_OK;
 }

@@ -126,6 +126,13 @@ static overcast_status build(overcast_sky *sky)
             at += (sizes[b] + (size_t)align - 1) / (size_t)align * (size_t)align;
         }
         sky->constants_size = (GLsizeiptr)at;
+        if (!sky->gles) { /* timestamps are core GL 3.3; GLES has them only as an extension */
+            glGenQueries(2 * OVC_TIMESTAMPS, &sky->timer[0][0]);
+            /* A query object exists from its first use: use each now, not in a frame. */
+            for (int i = 0; i < 2 * OVC_TIMESTAMPS; i++)
+                glQueryCounter(sky->timer[i / OVC_TIMESTAMPS][i % OVC_TIMESTAMPS], GL_TIMESTAMP);
+        }
+        sky->stats.clouds_ms = sky->stats.taa_ms = sky->stats.composite_ms = -1.0;
         glGenBuffers(1, &sky->constants_ubo);
         glBindBuffer(GL_UNIFORM_BUFFER, sky->constants_ubo);
         glBufferData(GL_UNIFORM_BUFFER, sky->constants_size, NULL, GL_DYNAMIC_DRAW);
@@ -219,6 +226,8 @@ void overcast_destroy(overcast_sky *sky)
             glDeleteProgram(sky->slice_program[v]);
     if (sky->constants_ubo)
         glDeleteBuffers(1, &sky->constants_ubo);
+    if (sky->timer[0][0])
+        glDeleteQueries(2 * OVC_TIMESTAMPS, &sky->timer[0][0]);
     ovc_free(&allocator, sky->shader_dir);
     ovc_free(&allocator, sky);
 }

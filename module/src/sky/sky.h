@@ -25,6 +25,9 @@ typedef struct ovc_sun_setting {
     double elevation_deg;
 } ovc_sun_setting;
 
+/* Timestamps of a frame: before the cloud pass, after it, after the TAA, after the composite. */
+#define OVC_TIMESTAMPS 4
+
 /* Room for the four uniform blocks at offsets aligned to at most 256 bytes (the largest
  * GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT GL allows). */
 #define OVC_CONSTANTS_MAX (4 * 256 + sizeof(ovc_frame_block) + sizeof(ovc_layers_block) + \
@@ -66,6 +69,13 @@ struct overcast_sky {
     GLuint slice_program[2];        /* debug/slice.comp.glsl: global layers, mapped weather */
 
     bool rendered;                  /* the cloud textures hold a frame */
+
+    /* GPU time per pass from timestamps (GL; GLES has none in core): query set k % 2 brackets
+     * frame k's passes, read back without waiting one frame later. */
+    GLuint timer[2][OVC_TIMESTAMPS];
+    bool timer_pending[2];
+    int timer_at;
+    overcast_stats stats;
 };
 
 /* The shader environment of a sky (its allocator, log, override directory, dialect, GL state
