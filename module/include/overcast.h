@@ -777,7 +777,8 @@ OVERCAST_API overcast_status overcast_resolve_lighting(overcast_quality quality,
  * frame marched takes its sample with weight 1 / n (n its visits so far), the others keep the
  * history; a still view reads it as it is (and converges to the mean of every visit since it
  * stood still), a moving one reprojects it through the cloud distance, clips it to this frame's
- * neighbourhood and holds n to N; where there is no history (a cut, newly seen) this frame's
+ * neighbourhood and holds n to N (SLIDING_WINDOW: holds n to N and reads it as it is, whatever
+ * moved); where there is no history (a cut, newly seen) this frame's
  * own marched texels interpolated stand in. A sky whose layers hold no cloud (every one a shaped
  * layer of coverage 0) shows the clear sky and then skips both passes.
  * One history per sky: a host drawing several views (channels, mirrors) uses a sky each.

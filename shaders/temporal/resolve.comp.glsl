@@ -153,8 +153,12 @@ void resolve_history(ivec2 ij, ivec2 size, ivec2 sub, ivec2 cell, bool marched, 
     float n = 0.0, cap = 2048.0;
     if (ovc_temporal.mode != OVC_TAA_OFF && ovc_temporal.frames[1].in_window != 0) {
         if (ovc_temporal.frames[1].same_view != 0 || ovc_temporal.mode != OVC_TAA_UNIFIED) {
+            // As it is: a still view, or the plain window (SLIDING_WINDOW, no reprojection),
+            // which keeps the window's visits whatever moved.
             h = texelFetch(u_history, ij, 0);
-            n = texelFetch(u_count, ij, 0).r;
+            if (ovc_temporal.frames[1].same_view == 0)
+                cap = float(max(ovc_temporal.visits, 1));
+            n = min(texelFetch(u_count, ij, 0).r, cap);
         } else {
             vec2 window_pos = ovc_frame.viewport.xy +
                               (vec2(ij) + 0.5) / vec2(size) * ovc_frame.viewport.zw;
