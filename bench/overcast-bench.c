@@ -557,10 +557,14 @@ static void set_mode(overcast_sky *sky, const cost_mode *m)
     overcast_reset_history(sky);
 }
 
-/* The median GPU ms per frame of `frames` frames of view v after two untimed ones, and the
- * medians of the cloud pass's and the TAA's (overcast_get_stats, a frame behind). */
-static double last_clouds_ms, last_taa_ms;
-static double frame_cost(overcast_sky *sky, const overcast_view *v, int frames)
+/* What a frame costs: GPU ms in all, and of the cloud pass and the TAA. */
+typedef struct cost {
+    double ms, clouds_ms, taa_ms;
+} cost;
+
+/* The medians over `frames` frames of view v after two untimed ones (the passes from
+ * overcast_get_stats, a frame behind). */
+static cost frame_cost(overcast_sky *sky, const overcast_view *v, int frames)
 {
     GLuint query[2];
     glGenQueries(2, query);
@@ -576,18 +580,17 @@ static double frame_cost(overcast_sky *sky, const overcast_view *v, int frames)
         taa[k] = st.taa_ms;
     }
     glDeleteQueries(2, query);
-    last_clouds_ms = median(clouds, frames);
-    last_taa_ms = median(taa, frames);
-    return median(ms, frames);
+    cost c = {median(ms, frames), median(clouds, frames), median(taa, frames)};
+    return c;
 }
 
 static void cost_row(FILE *csv, const char *curve, const char *mode, const char *label,
-                     double x, int w, int h, double ms)
+                     double x, int w, int h, cost c)
 {
-    fprintf(csv, "%s,%s,%s,%g,%d,%d,%.4f,%.4f,%.4f\n", curve, mode, label, x, w, h, ms,
-            last_clouds_ms, last_taa_ms);
+    fprintf(csv, "%s,%s,%s,%g,%d,%d,%.4f,%.4f,%.4f\n", curve, mode, label, x, w, h, c.ms,
+            c.clouds_ms, c.taa_ms);
     printf("  %-10s %-13s %-22s %5dx%-4d %9.2f ms GPU (cloud pass %.2f, TAA %.2f)\n", curve,
-           mode, label, w, h, ms, last_clouds_ms, last_taa_ms);
+           mode, label, w, h, c.ms, c.clouds_ms, c.taa_ms);
     fflush(csv);
 }
 
@@ -703,30 +706,31 @@ static int run_costs(overcast_sky *sky, const options *o)
         for (int i = 0; i < 4; i++) {
             overcast_view v = view_of(noon, sizes[i][0], sizes[i][1]);
             set_mode(sky, &cost_modes[m]);
-            at[m][i] = frame_cost(sky, &v, frames);
+            cost c = frame_cost(sky, &v, frames);
+            at[m][i] = c.ms;
             char label[32];
             snprintf(label, sizeof label, "%dx%d", sizes[i][0], sizes[i][1]);
             cost_row(csv, "resolution", cost_modes[m].name, label,
-                     (double)sizes[i][0] * sizes[i][1], sizes[i][0], sizes[i][1], at[m][i]);
+                     (double)sizes[i][0] * sizes[i][1], sizes[i][0], sizes[i][1], c);
         }
     /* Coverage 0 to 1 at 320x180, every mode: the clear sky against the overcast one. */
     const double covers[6] = {0.0, 0.1, 0.25, 0.5, 0.75, 1.0};
     double clear[4], overcast[4];
     for (int m = 0; m < 4; m++)
         for (int i = 0; i < 6; i++) {
-            overcast_layer c = noon->layer;
-            c.coverage = covers[i];
-            overcast_set_layers(sky, &c, 1);
+            overcast_layer at_cover = noon->layer;
+            at_cover.coverage = covers[i];
+            overcast_set_layers(sky, &at_cover, 1);
             overcast_view v = view_of(noon, 320, 180);
             set_mode(sky, &cost_modes[m]);
-            double ms = frame_cost(sky, &v, frames);
+            cost c = frame_cost(sky, &v, frames);
             if (i == 0)
-                clear[m] = ms;
+                clear[m] = c.ms;
             if (i == 5)
-                overcast[m] = ms;
+                overcast[m] = c.ms;
             char label[32];
             snprintf(label, sizeof label, "coverage %.2f", covers[i]);
-            cost_row(csv, "coverage", cost_modes[m].name, label, covers[i], 320, 180, ms);
+            cost_row(csv, "coverage", cost_modes[m].name, label, covers[i], 320, 180, c);
         }
     overcast_set_layers(sky, &layer, 1);
     /* Observer altitude at the horizon, and the view up, level and down at two heights, in

@@ -444,11 +444,11 @@ static void test_interleave_mean(int b, int visits)
                 for (int c = 0; c < 4; c++)
                     sum[4 * (y * W + x) + c] += ring[4 * ((y / b) * sw + x / b) + c];
             }
+        double *w = k == 0 ? &worst_first : &worst; /* after the first frame, and the last */
         for (int i = 0; i < PIXELS && (k == 0 || k == frames - 1); i++)
             for (int c = 0; c < 4 && count[i]; c++) {
                 double m = sum[4 * i + c] / count[i];
-                double d = fabs(out[4 * i + c] - m) / fmax(fabs(m), 1e-3);
-                *(k == 0 ? &worst_first : &worst) = fmax(k == 0 ? worst_first : worst, d);
+                *w = fmax(*w, fabs(out[4 * i + c] - m) / fmax(fabs(m), 1e-3));
             }
     }
     int unmarched = 0, fewer = 0;

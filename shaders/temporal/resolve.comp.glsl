@@ -146,8 +146,8 @@ vec4 history_cubic(vec2 uv, ivec2 size)
 }
 
 // Reduced-rate marching's resolve (the header's history formula) for texel ij.
-void resolve_history(ivec2 ij, ivec2 size, ivec2 sub, ivec2 cell, bool marched, vec4 c0,
-                     float z, ivec2 nearest_now)
+void resolve_history(ivec2 ij, ivec2 size, ivec2 sub, bool marched, vec4 c0, float z,
+                     ivec2 nearest_now)
 {
     vec4 h = c0;
     float n = 0.0, cap = 2048.0;
@@ -210,7 +210,7 @@ void main()
     imageStore(u_distance, ij, vec4(z));
 
     if (b > 1) {
-        resolve_history(ij, size, sub, cell, marched, c0, z, nearest_now);
+        resolve_history(ij, size, sub, marched, c0, z, nearest_now);
         return;
     }
 

@@ -155,6 +155,51 @@ static bool scene_empty(const overcast_sky *sky)
     return true;
 }
 
+/* A frame's cloud pass and TAA for frame f and a cloud target of width x height, timed;
+ * false when there was nothing to do: the result already shows the clear sky of a scene
+ * without cloud, so both passes are skipped (going clear or cloudy again cuts the history). */
+static bool cloud_passes(overcast_sky *sky, const overcast_view *view, const ovc_frame *f,
+                         int width, int height)
+{
+    bool empty = scene_empty(sky);
+    if (empty && sky->temporal.clear_shown) {
+        sky->stats.frames_skipped++;
+        sky->stats.texels_marched = 0;
+        sky->stats.clouds_ms = sky->stats.taa_ms = sky->stats.composite_ms = 0.0;
+        sky->timer_pending[0] = sky->timer_pending[1] = false; /* older than this frame */
+        return false;
+    }
+    if (empty != sky->temporal.clear_shown) /* into or out of the clear sky: a cut, so the */
+        sky->temporal.reset = true;          /* result is this frame's alone */
+    ovc_temporal_inputs ti;
+    memset(&ti, 0, sizeof ti);
+    ti.frame = f;
+    ti.view = view;
+    ti.anchor = &sky->anchor;
+    ovc_sky_sun_at(sky, f->latitude_deg, f->longitude_deg, ti.sun);
+    ti.scene = sky->scene;
+    ti.layer_count = ovc_sky_layer_winds(sky, ti.wind_speed_mps);
+    ti.width = width;
+    ti.height = height;
+    ovc_jitter jitter;
+    int layer = 0;
+    ovc_temporal_begin(&sky->temporal, &ti, &jitter, &layer);
+    ovc_temporal_fill(&sky->temporal, &ti);
+    ovc_sky_scene(sky, f, view, width, height, &jitter, ti.sun);
+    read_timer(sky);
+    stamp(sky, 0);
+    ovc_render_clouds(&sky->render, view->depth_texture, sky->temporal.ring,
+                      sky->temporal.distance_ring, layer);
+    stamp(sky, 1);
+    ovc_temporal_resolve(&sky->temporal);
+    stamp(sky, 2);
+    const long b = sky->temporal.interleave;
+    sky->stats.texels = (long)width * height;
+    sky->stats.texels_marched = ((width + b - 1) / b) * ((height + b - 1) / b);
+    sky->temporal.clear_shown = empty;
+    return true;
+}
+
 /* The steps of a frame: the cloud pass and the TAA (when `clouds`), the composite (when
  * `composite`). Everything the view could be refused for is checked before anything
  * changes. */
@@ -182,6 +227,7 @@ static overcast_status draw(overcast_sky *sky, const overcast_view *view, const 
         ovc_composite_scope(&scope);
     ovc_gl_guard guard;
     ovc_gl_guard_begin(&guard, &scope, sky->gl_policy, sky->gles);
+    bool timed = false;
     if (composite) {
         s = ovc_composite_check_target(view->target_framebuffer, &msg);
         if (s != OVERCAST_OK) {
@@ -202,53 +248,12 @@ static overcast_status draw(overcast_sky *sky, const overcast_view *view, const 
             return s;
         }
         ovc_sky_model(sky, &f);
-        /* Nothing to do: the result already shows the clear sky of a scene without cloud, so
-         * both passes are skipped. Going clear or cloudy again cuts the history. */
-        bool empty = scene_empty(sky);
-        if (empty && sky->temporal.clear_shown) {
-            sky->rendered = true;
-            sky->stats.frames_skipped++;
-            sky->stats.texels_marched = 0;
-            sky->stats.clouds_ms = sky->stats.taa_ms = sky->stats.composite_ms = 0.0;
-            sky->timer_pending[0] = sky->timer_pending[1] = false; /* older than this frame */
-            if (composite)
-                ovc_composite_draw(&sky->composite, sky->temporal.output, view->viewport);
-            ovc_gl_guard_end(&guard);
-            return OVERCAST_OK;
-        }
-        if (empty != sky->temporal.clear_shown) /* into or out of the clear sky: a cut, so the */
-            sky->temporal.reset = true;          /* result is this frame's alone */
-        ovc_temporal_inputs ti;
-        memset(&ti, 0, sizeof ti);
-        ti.frame = &f;
-        ti.view = view;
-        ti.anchor = &sky->anchor;
-        ovc_sky_sun_at(sky, f.latitude_deg, f.longitude_deg, ti.sun);
-        ti.scene = sky->scene;
-        ti.layer_count = ovc_sky_layer_winds(sky, ti.wind_speed_mps);
-        ti.width = width;
-        ti.height = height;
-        ovc_jitter jitter;
-        int layer = 0;
-        ovc_temporal_begin(&sky->temporal, &ti, &jitter, &layer);
-        ovc_temporal_fill(&sky->temporal, &ti);
-        ovc_sky_scene(sky, &f, view, width, height, &jitter, ti.sun);
-        read_timer(sky);
-        stamp(sky, 0);
-        ovc_render_clouds(&sky->render, view->depth_texture, sky->temporal.ring,
-                          sky->temporal.distance_ring, layer);
-        stamp(sky, 1);
-        ovc_temporal_resolve(&sky->temporal);
-        stamp(sky, 2);
-        const long b = sky->temporal.interleave;
-        sky->stats.texels = (long)width * height;
-        sky->stats.texels_marched = ((width + b - 1) / b) * ((height + b - 1) / b);
-        sky->temporal.clear_shown = empty;
+        timed = cloud_passes(sky, view, &f, width, height);
         sky->rendered = true;
     }
     if (composite)
         ovc_composite_draw(&sky->composite, sky->temporal.output, view->viewport);
-    if (clouds) { /* the frame's last timestamp; its set is read a frame later */
+    if (timed) { /* the frame's last timestamp; its set is read a frame later */
         stamp(sky, 3);
         sky->timer_pending[sky->timer_at] = sky->timer[0][0] != 0;
         sky->timer_at = 1 - sky->timer_at;
